@@ -1,0 +1,161 @@
+"""The exceptions wmm raises: one root, :class:`WmmError`, and subclasses by cause.
+
+Each subclass carries the data a caller needs to act on it, and its message
+names the offending value and what would be valid. Catch :class:`WmmError` to
+handle anything wmm refuses; the command-line tool prints such errors as one
+line and exits non-zero.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+
+class WmmError(Exception):
+    """Root of every error wmm raises on purpose."""
+
+
+class ParameterError(WmmError, ValueError):
+    """A parameter has an unknown name, a wrong type, or a value out of range.
+
+    Attributes:
+        name: the parameter's name.
+        value: the value given.
+        expected: what would be valid, in words.
+    """
+
+    def __init__(self, name: str, value: object, expected: str) -> None:
+        self.name = name
+        self.value = value
+        self.expected = expected
+        super().__init__(f"{name}={value!r}: expected {expected}")
+
+
+class UnknownParameter(ParameterError, KeyError):
+    """A parameter name that the description does not have.
+
+    Attributes:
+        known: the valid names, sorted.
+    """
+
+    def __init__(self, name: str, known: Iterable[str]) -> None:
+        self.known = tuple(sorted(known))
+        super().__init__(name, None, "one of " + ", ".join(self.known))
+
+    def __str__(self) -> str:  # KeyError would quote the whole message
+        return f"unknown parameter {self.name!r}: expected {self.expected}"
+
+
+class DescriptionError(WmmError):
+    """A robot description (xacro or URDF) that cannot be rendered, parsed or trusted.
+
+    Attributes:
+        element: the element at fault (a link, joint or file), if known.
+    """
+
+    def __init__(self, message: str, *, element: str | None = None) -> None:
+        self.element = element
+        super().__init__(message)
+
+
+class ValidationError(DescriptionError):
+    """A robot model that breaks a physical rule: negative mass, zero axis, ..."""
+
+
+class FrameNotFound(WmmError, KeyError):
+    """A frame or joint name the model does not have.
+
+    Attributes:
+        name: the name asked for.
+        known: the names the model has.
+    """
+
+    def __init__(self, name: str, known: Sequence[str], *, kind: str = "frame") -> None:
+        self.name = name
+        self.known = tuple(known)
+        self.kind = kind
+        super().__init__(name)
+
+    def __str__(self) -> str:
+        return f"no {self.kind} named {self.name!r}; the model has: " + ", ".join(self.known)
+
+
+class ConfigurationError(WmmError, ValueError):
+    """A configuration or velocity vector of the wrong size or with non-finite entries."""
+
+
+class SingularConfiguration(WmmError):
+    """The arm is at (or too close to) a singularity for the operation asked.
+
+    Attributes:
+        measure: the singularity measure at the configuration (0 is singular).
+    """
+
+    def __init__(self, message: str, *, measure: float) -> None:
+        self.measure = measure
+        super().__init__(message)
+
+
+class UnreachablePose(WmmError):
+    """A target the arm cannot reach from where it is mounted."""
+
+
+class SolverNotFound(WmmError):
+    """A QP solver that is not installed; the message says what to install."""
+
+
+class NoSolution(WmmError):
+    """A QP that has no solution (infeasible) or whose solver did not finish.
+
+    Attributes:
+        status: the solver's status, by name.
+        problem: the problem that was given to the solver.
+    """
+
+    def __init__(self, message: str, *, status: str, problem: object = None) -> None:
+        self.status = status
+        self.problem = problem
+        super().__init__(message)
+
+
+class SimulationError(WmmError):
+    """A simulation that stopped early (NaN, a limit crossed, a singularity).
+
+    Attributes:
+        time: the simulated time at which it stopped [s].
+        partial: what the simulation computed up to then, if any.
+    """
+
+    def __init__(self, message: str, *, time: float, partial: object = None) -> None:
+        self.time = time
+        self.partial = partial
+        super().__init__(f"at t = {time:.3f} s: {message}")
+
+
+def check_finite(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise :class:`ParameterError` if it is not finite."""
+    import math
+
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(name, value, "a real number") from None
+    if not math.isfinite(number):
+        raise ParameterError(name, value, "a finite real number")
+    return number
+
+
+def check_positive(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise :class:`ParameterError` unless finite and > 0."""
+    number = check_finite(name, value)
+    if number <= 0.0:
+        raise ParameterError(name, value, "a finite number > 0")
+    return number
+
+
+def check_nonnegative(name: str, value: float) -> float:
+    """Return ``value`` as a float, or raise :class:`ParameterError` unless finite and >= 0."""
+    number = check_finite(name, value)
+    if number < 0.0:
+        raise ParameterError(name, value, "a finite number >= 0")
+    return number
