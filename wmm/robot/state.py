@@ -1,0 +1,226 @@
+"""The robot state: one configuration over the Pinocchio model, kinematics computed once.
+
+Like pink's and mink's ``Configuration``: :meth:`RobotState.update` takes a
+configuration q and computes forward kinematics and every joint Jacobian in
+one call; placements and frame Jacobians are then read by frame name.
+
+Frames of expression, once for all: :meth:`RobotState.jacobian` defaults to
+``LOCAL_WORLD_ALIGNED`` (the frame's origin, world axes), so its top three
+rows are the world velocity of the frame's origin. :meth:`RobotState.arm_task`
+is expressed in the thesis's moving frame (origin C, x along the heading, z
+up, level), rows (x, z, pitch rate about the moving frame's y).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+
+from wmm.robot.damped import damped_pinv
+from wmm.robot.model import (
+    ARM_JOINTS,
+    TERRAIN_JOINTS,
+    TORCH_TIP,
+    WHEEL_JOINTS,
+    RobotModel,
+)
+
+LOCAL_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+class RobotState:
+    """A configuration of the wmm robot with its kinematics.
+
+    Attributes:
+        robot: the loaded robot (shared, read-only).
+        model: the Pinocchio model (shared, read-only).
+        data: this state's own Pinocchio data.
+        q: the current configuration (size nq).
+    """
+
+    def __init__(self, robot: RobotModel, q: np.ndarray | None = None) -> None:
+        """Create a state at ``q`` (the thesis's start posture if None)."""
+        self.robot = robot
+        self.model = robot.model
+        self.data = robot.model.createData()
+        self._torch_id = robot.frame_id(TORCH_TIP)
+        self._yaw_q = robot.q_index("base_yaw")
+        self._x_q = robot.q_index("base_x")
+        self._y_q = robot.q_index("base_y")
+        self.arm_v = robot.v_indices(ARM_JOINTS)
+        self.terrain_v = robot.v_indices(TERRAIN_JOINTS)
+        self.wheel_v = robot.v_indices(WHEEL_JOINTS)
+        self.base_v = robot.v_indices(("base_x", "base_y", "base_yaw"))
+        self._r = float(robot.params["r"])
+        self._b = float(robot.params["b"])
+        self.q = np.empty(robot.nq)
+        self.update(robot.configuration() if q is None else q)
+
+    def update(self, q: np.ndarray, *, check: bool = True) -> None:
+        """Move to configuration ``q`` and compute kinematics and joint Jacobians.
+
+        Args:
+            q: configuration, size nq.
+            check: verify size and finiteness (skip only in trusted inner loops).
+
+        Raises:
+            ConfigurationError: if q has the wrong size or non-finite entries.
+        """
+        if check:
+            self.robot.check_configuration(q)
+        self.q[:] = q
+        pin.computeJointJacobians(self.model, self.data, self.q)
+        pin.updateFramePlacement(self.model, self.data, self._torch_id)
+
+    # -- placements and Jacobians -------------------------------------------------
+
+    def placement(self, frame: str = TORCH_TIP) -> pin.SE3:
+        """Placement of ``frame`` in the world (a copy)."""
+        frame_id = self._torch_id if frame == TORCH_TIP else self.robot.frame_id(frame)
+        return pin.SE3(pin.updateFramePlacement(self.model, self.data, frame_id))
+
+    def jacobian(self, frame: str = TORCH_TIP, reference: pin.ReferenceFrame = LOCAL_WORLD_ALIGNED) -> np.ndarray:
+        """The (6, nv) Jacobian of ``frame``, [linear; angular], in ``reference``.
+
+        Columns follow the velocity layout of the model; the terrain columns
+        (``terrain_z``, ``terrain_pitch``) are the torch motion per unit rate of d0
+        and theta1.
+        """
+        frame_id = self._torch_id if frame == TORCH_TIP else self.robot.frame_id(frame)
+        if frame_id != self._torch_id:
+            pin.updateFramePlacement(self.model, self.data, frame_id)
+        return pin.getFrameJacobian(self.model, self.data, frame_id, reference)
+
+    @property
+    def torch_position(self) -> np.ndarray:
+        """World position of the torch tip [m] (a copy)."""
+        return self.data.oMf[self._torch_id].translation.copy()
+
+    @property
+    def heading(self) -> float:
+        """Platform heading phi [rad], in (-pi, pi]."""
+        return math.atan2(self.q[self._yaw_q + 1], self.q[self._yaw_q])
+
+    @property
+    def platform_position(self) -> np.ndarray:
+        """World (x, y) of the platform centre C [m]."""
+        return np.array([self.q[self._x_q], self.q[self._y_q]])
+
+    def yaw_matrix(self) -> np.ndarray:
+        """Rotation from the moving frame to the world, R_z(phi), shape (3, 3)."""
+        c, s = self.q[self._yaw_q], self.q[self._yaw_q + 1]
+        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+    def torch_in_moving_frame(self) -> np.ndarray:
+        """Torch tip in the moving frame, (P_mx, P_my, z) [m] (2.14 inverted)."""
+        offset = self.torch_position
+        offset[:2] -= self.platform_position
+        return self.yaw_matrix().T @ offset
+
+    def arm_task(self, frame: str = TORCH_TIP) -> tuple[np.ndarray, np.ndarray]:
+        """The arm's task Jacobians in the moving frame: rows (x, z, pitch rate).
+
+        Returns:
+            J_arm, shape (3, 3), columns joint2..joint4 (the Pinocchio form of 2.12
+            with theta1 held, the real joints' action); and J_terrain, shape (3, 2),
+            columns terrain_z and terrain_pitch.
+        """
+        jacobian = self.jacobian(frame)
+        rotation_t = self.yaw_matrix().T
+        linear = rotation_t @ jacobian[:3]
+        angular_y = (rotation_t @ jacobian[3:])[1]
+        task = np.vstack((linear[0], linear[2], angular_y))
+        return task[:, self.arm_v], task[:, self.terrain_v]
+
+    # -- the platform ---------------------------------------------------------------
+
+    def wheel_rates(self, v: float, w: float) -> np.ndarray:
+        """Wheel rates (left, right) [rad/s] for platform speed v [m/s] and yaw rate w [rad/s] (2.1)."""
+        return np.array([(v - self._b * w) / self._r, (v + self._b * w) / self._r])
+
+    def platform_from_wheels(self, left: float, right: float) -> tuple[float, float]:
+        """Platform (v [m/s], w [rad/s]) from wheel rates [rad/s]: the inverse of :meth:`wheel_rates`."""
+        return self._r * (left + right) / 2.0, self._r * (right - left) / (2.0 * self._b)
+
+    def velocity(
+        self,
+        v: float,
+        w: float,
+        *,
+        terrain_rates: np.ndarray | tuple[float, float] = (0.0, 0.0),
+        arm_rates: np.ndarray | tuple[float, float, float] = (0.0, 0.0, 0.0),
+    ) -> np.ndarray:
+        """The generalised velocity (size nv) of platform inputs, terrain and arm rates.
+
+        The base moves without slip (2.1): along its heading at v, turning at w,
+        its wheels rolling at :meth:`wheel_rates`.
+        """
+        dq = np.zeros(self.robot.nv)
+        c, s = self.q[self._yaw_q], self.q[self._yaw_q + 1]
+        dq[self.base_v] = (v * c, v * s, w)
+        dq[self.wheel_v] = self.wheel_rates(v, w)
+        dq[self.terrain_v] = terrain_rates
+        dq[self.arm_v] = arm_rates
+        return dq
+
+    def no_slip_residual(self, dq: np.ndarray) -> np.ndarray:
+        """Velocity of each wheel's ground contact point, moving-frame (x, y), [m/s] (2.2).
+
+        Zero for every velocity of :meth:`velocity` on flat ground: the wheels roll
+        without slipping and C does not move sideways. Computed by Pinocchio from
+        the wheel frames, independently of :meth:`velocity`.
+
+        Returns:
+            Shape (2, 2): rows left, right; columns moving-frame x and y.
+        """
+        pin.forwardKinematics(self.model, self.data, self.q, dq)
+        rotation_t = self.yaw_matrix().T
+        out = np.empty((2, 2))
+        for row, joint in enumerate(WHEEL_JOINTS):
+            joint_id = self.model.getJointId(joint)
+            # The wheel frame spins; its contact is below the centre along the platform's z.
+            platform_rotation = self.data.oMi[self.model.parents[joint_id]].rotation
+            below = platform_rotation @ np.array([0.0, 0.0, -self._r])
+            motion = pin.getVelocity(self.model, self.data, joint_id, LOCAL_WORLD_ALIGNED)
+            point_velocity = motion.linear + np.cross(motion.angular, below)
+            out[row] = (rotation_t @ point_velocity)[:2]
+        return out
+
+    # -- singularity ----------------------------------------------------------------
+
+    def singularity_measure(self) -> float:
+        """Smallest singular value of the arm task Jacobian [m]; 0 at the singularity.
+
+        For the thesis's arm it is proportional to |sin theta3| (the denominator of 2.13).
+        """
+        return float(np.linalg.svd(self.arm_task()[0], compute_uv=False)[-1])
+
+    def arm_rates_for(
+        self,
+        task_velocity: np.ndarray,
+        terrain_rates: np.ndarray | tuple[float, float] = (0.0, 0.0),
+        *,
+        threshold: float = 0.02,
+        max_damping: float = 0.01,
+    ) -> tuple[np.ndarray, float]:
+        """Arm joint rates that realise a moving-frame task velocity (2.25, done right).
+
+        Solves ``J_arm qdot_arm = task - J_terrain [d0dot, theta1dot]`` with the damped
+        inverse, so the terrain's own motion of the torch is subtracted.
+
+        Args:
+            task_velocity: (xdot [m/s], zdot [m/s], pitch rate [rad/s]) of the torch in the
+                moving frame; a zero pitch rate keeps link 4 level (2.7).
+            terrain_rates: (d0dot [m/s], theta1dot [rad/s]), true or estimated.
+            threshold: singular value where damping starts [m].
+            max_damping: damping at the singularity [m].
+
+        Returns:
+            Rates of joint2..joint4 [rad/s], and the damping used (0 away from singularity).
+        """
+        j_arm, j_terrain = self.arm_task()
+        inverse, damping = damped_pinv(j_arm, threshold=threshold, max_damping=max_damping)
+        rhs = np.asarray(task_velocity, dtype=float) - j_terrain @ np.asarray(terrain_rates, dtype=float)
+        return inverse @ rhs, damping
