@@ -232,6 +232,8 @@ def _check_consistency(values: Mapping[str, Value]) -> None:
             raise ParameterError(lower, values[lower], f"<= {upper} = {values[upper]!r}")
     mast_bottom = float(values["r"]) + float(values["deck_height"])
     if float(values["l1"]) <= mast_bottom:
-        raise ParameterError("l1", values["l1"], f"> r + deck_height = {mast_bottom!r} (the mast stands on the deck)")
+        raise ParameterError(
+            "l1", values["l1"], f"> r + deck_height = {mast_bottom!r} (the mast stands on the deck)"
+        )
     if float(values["wheel_width"]) >= 2.0 * float(values["b"]):
         raise ParameterError("wheel_width", values["wheel_width"], f"< 2 b = {2.0 * float(values['b'])!r}")

@@ -1,0 +1,141 @@
+"""The description: parameters, xacro rendering, export."""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from wmm.description import Parameters, export_urdf, parameter_specs, render_urdf
+from wmm.exceptions import ParameterError, UnknownParameter, WmmError
+
+REQUIRED_JOINTS = {
+    "base_x": "prismatic",
+    "base_y": "prismatic",
+    "base_yaw": "continuous",
+    "terrain_z": "prismatic",
+    "terrain_pitch": "revolute",
+    "wheel_left": "continuous",
+    "wheel_right": "continuous",
+    "joint2": "revolute",
+    "joint3": "revolute",
+    "joint4": "revolute",
+}
+
+
+def joints_of(urdf: str) -> dict[str, ET.Element]:
+    return {joint.get("name"): joint for joint in ET.fromstring(urdf).iter("joint")}
+
+
+def test_every_spec_has_unit_source_and_valid_default():
+    for name, spec in parameter_specs().items():
+        assert spec.source.startswith(("thesis", "assumed")), name
+        assert spec.doc, name
+        assert spec.parse(spec.default) == spec.default, name
+
+
+def test_required_joints_and_frames_exist():
+    urdf = render_urdf()
+    joints = joints_of(urdf)
+    for name, kind in REQUIRED_JOINTS.items():
+        assert joints[name].get("type") == kind, name
+    links = {link.get("name") for link in ET.fromstring(urdf).iter("link")}
+    assert {"torch", "torch_tip", "platform", "moving_frame"} <= links
+
+
+def test_same_parameters_give_identical_bytes():
+    by_degrees = render_urdf(Parameters.from_assignments(["torch_tilt=45deg", "l1=0.3"]))
+    by_radians = render_urdf(Parameters.from_overrides({"torch_tilt": math.pi / 4, "l1": 0.3}))
+    assert by_degrees == by_radians
+    assert by_degrees != render_urdf()
+
+
+def test_parameters_reach_the_urdf():
+    urdf = render_urdf(Parameters.from_overrides({"l2": 0.31, "joint3_lower": 0.2, "torch_side": "left"}))
+    joints = joints_of(urdf)
+    assert joints["joint3"].find("origin").get("xyz").split()[2] == "0.31"
+    assert float(joints["joint3"].find("limit").get("lower")) == 0.2
+    # the torch tip is on the left: positive y offset in link 4's frame
+    mount_y = float(joints["torch_mount"].find("origin").get("xyz").split()[1])
+    assert mount_y > 0.0
+
+
+def test_the_banner_names_no_machine_path():
+    urdf = render_urdf()
+    assert "/work" not in urdf and "/tmp" not in urdf and "/home" not in urdf
+
+
+@pytest.mark.parametrize(
+    ("assignment", "fragment"),
+    [
+        ("l6=0.3", "unknown parameter 'l6'"),
+        ("l1=-0.2", "l1='-0.2'"),
+        ("l1=nan", "finite"),
+        ("l1=inf", "finite"),
+        ("b=wide", "a number [m]"),
+        ("torch_side=up", "one of right, left"),
+        ("torch_tilt=45", None),  # valid: radians, silly but legal
+        ("torch_tilt=45m", "deg"),
+        ("joint2_lower=2.5", "joint2_upper"),
+        ("l1=0.05", "r + deck_height"),
+        ("novalue", "NAME=VALUE"),
+    ],
+)
+def test_bad_values_are_refused_with_the_name(assignment, fragment):
+    if fragment is None:
+        Parameters.from_assignments([assignment])
+        return
+    with pytest.raises(ParameterError) as caught:
+        Parameters.from_assignments([assignment])
+    assert fragment in str(caught.value)
+    assert isinstance(caught.value, WmmError)
+
+
+def test_unknown_parameter_lists_the_valid_names():
+    with pytest.raises(UnknownParameter) as caught:
+        Parameters.from_overrides({"wheel_radius": 0.03})
+    assert "r" in caught.value.known and "l5" in caught.value.known
+
+
+def test_wrong_types_are_refused():
+    for value in (True, None, [0.1], {"a": 1}):
+        with pytest.raises(ParameterError):
+            Parameters.from_overrides({"l1": value})
+
+
+def test_parameters_are_immutable_and_replace_checks():
+    params = Parameters.defaults()
+    with pytest.raises(AttributeError):
+        params.l1 = 0.3  # type: ignore[misc]
+    changed = params.replace(l1=0.3)
+    assert changed.l1 == 0.3 and params.l1 == 0.25
+    assert changed.overrides() == {"l1": 0.3}
+    with pytest.raises(ParameterError):
+        params.replace(l1=-1.0)
+
+
+def test_export_writes_the_rendered_text(tmp_path):
+    params = Parameters.from_overrides({"l4": 0.12})
+    path = export_urdf(tmp_path / "sub" / "wmm.urdf", params)
+    assert path.read_text(encoding="utf-8") == render_urdf(params)
+    assert [p.name for p in path.parent.iterdir()] == ["wmm.urdf"]  # no temporary left
+
+
+def test_export_to_an_unwritable_place_is_a_wmm_error(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(WmmError):
+        export_urdf(blocker / "wmm.urdf")
+
+
+def test_robot_description_ships_with_the_package():
+    from pathlib import Path
+
+    import wmm
+    from wmm._resources import defaults_file, robot_description_dir, xacro_file
+
+    assert xacro_file().is_file() and defaults_file().is_file()
+    package = Path(wmm.__file__).resolve().parent
+    if "site-packages" in package.parts:  # installed from a wheel: the copy inside it
+        assert robot_description_dir() == package / "robot_description"
