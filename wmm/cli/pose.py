@@ -49,17 +49,22 @@ def parse_coordinates(assignments: list[str]) -> dict[str, float]:
 
 def run(args: argparse.Namespace) -> int:
     """Load the robot and print the torch pose."""
+    import pinocchio as pin
+
     from wmm.robot import RobotState, load_robot
 
     robot = load_robot(Parameters.from_assignments(args.assignments))
     state = RobotState(robot, robot.configuration(**parse_coordinates(args.at)))
     placement = state.placement()
-    rpy = np.degrees(placement.rotation_rpy()) if hasattr(placement, "rotation_rpy") else None
-    axis = placement.rotation[:, 2]
+    rpy = np.degrees(pin.rpy.matrixToRpy(placement.rotation)) + 0.0  # + 0.0: no "-0.000"
+    axis = np.round(placement.rotation[:, 2], 12) + 0.0
     print("torch tip in the world [m]:     x = {:.6f}  y = {:.6f}  z = {:.6f}".format(*placement.translation))
-    print("torch tip in the moving frame:  P_mx = {:.6f}  P_my = {:.6f}  z = {:.6f}".format(*state.torch_in_moving_frame()))
+    print(
+        "torch tip in the moving frame:  P_mx = {:.6f}  P_my = {:.6f}  z = {:.6f}".format(
+            *state.torch_in_moving_frame()
+        )
+    )
     print("torch axis (world):             ({:.6f}, {:.6f}, {:.6f})".format(*axis))
-    if rpy is not None:
-        print("torch frame rpy [deg]:          ({:.3f}, {:.3f}, {:.3f})".format(*rpy))
+    print("torch frame rpy [deg]:          ({:.3f}, {:.3f}, {:.3f})".format(*rpy))
     print(f"singularity measure [m]:        {state.singularity_measure():.6f}")
     return 0

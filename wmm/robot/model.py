@@ -22,7 +22,7 @@ import pinocchio as pin
 
 from wmm.description.parameters import Parameters
 from wmm.description.render import render_urdf
-from wmm.exceptions import ConfigurationError, DescriptionError, FrameNotFound
+from wmm.exceptions import ConfigurationError, FrameNotFound
 
 BASE_JOINTS = ("base_x", "base_y", "base_yaw")
 TERRAIN_JOINTS = ("terrain_z", "terrain_pitch")
@@ -150,7 +150,9 @@ class RobotModel:
         for name, angle in (("base_yaw", phi), ("wheel_left", wheel_left), ("wheel_right", wheel_right)):
             index = self._q_index[name]
             q[index : index + 2] = (math.cos(angle), math.sin(angle))
-        for name, value in zip(TERRAIN_JOINTS + ARM_JOINTS, (d0, theta1, theta2, theta3, theta4)):
+        for name, value in zip(
+            TERRAIN_JOINTS + ARM_JOINTS, (d0, theta1, theta2, theta3, theta4), strict=True
+        ):
             q[self._q_index[name]] = value
         return q
 
@@ -161,7 +163,9 @@ class RobotModel:
         for key, name in (("phi", "base_yaw"), ("wheel_left", "wheel_left"), ("wheel_right", "wheel_right")):
             index = self._q_index[name]
             out[key] = math.atan2(q[index + 1], q[index])
-        for key, name in zip(("d0", "theta1", "theta2", "theta3", "theta4"), TERRAIN_JOINTS + ARM_JOINTS):
+        for key, name in zip(
+            ("d0", "theta1", "theta2", "theta3", "theta4"), TERRAIN_JOINTS + ARM_JOINTS, strict=True
+        ):
             out[key] = float(q[self._q_index[name]])
         return out
 
@@ -170,7 +174,9 @@ class RobotModel:
         if np.shape(q) != (self.nq,):
             raise ConfigurationError(f"q has shape {np.shape(q)}; expected ({self.nq},)")
         if not np.all(np.isfinite(q)):
-            raise ConfigurationError(f"q has non-finite entries at {np.flatnonzero(~np.isfinite(q)).tolist()}")
+            raise ConfigurationError(
+                f"q has non-finite entries at {np.flatnonzero(~np.isfinite(q)).tolist()}"
+            )
 
 
 def load_robot(params: Parameters | None = None, **overrides: object) -> RobotModel:
@@ -197,15 +203,13 @@ def _load_cached(params: Parameters) -> RobotModel:
 
 
 def robot_from_urdf(urdf: str, params: Parameters) -> RobotModel:
-    """Build a :class:`RobotModel` from URDF text, validating it before and after loading."""
-    from wmm.description.validate import validate_model, validate_urdf_text
+    """Build a :class:`RobotModel` from URDF text, validated before and after loading.
 
-    validate_urdf_text(urdf, source="wmm URDF")
-    try:
-        model = pin.buildModelFromXML(urdf)
-        visual = pin.buildGeomFromUrdfString(model, urdf, pin.GeometryType.VISUAL)
-        collision = pin.buildGeomFromUrdfString(model, urdf, pin.GeometryType.COLLISION)
-    except (RuntimeError, ValueError) as error:
-        raise DescriptionError(f"Pinocchio cannot load the URDF: {error}") from None
-    validate_model(model)
-    return RobotModel(params, urdf, model, visual, collision)
+    Raises:
+        DescriptionError: the URDF cannot be loaded or breaks a physical rule.
+        FrameNotFound: it lacks one of wmm's joints (``base_x`` ... ``joint4``).
+    """
+    from wmm.description.load import load_urdf_models
+
+    models = load_urdf_models(urdf, source="wmm URDF")
+    return RobotModel(params, urdf, models.model, models.visual_model, models.collision_model)

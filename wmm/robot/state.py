@@ -81,7 +81,9 @@ class RobotState:
         frame_id = self._torch_id if frame == TORCH_TIP else self.robot.frame_id(frame)
         return pin.SE3(pin.updateFramePlacement(self.model, self.data, frame_id))
 
-    def jacobian(self, frame: str = TORCH_TIP, reference: pin.ReferenceFrame = LOCAL_WORLD_ALIGNED) -> np.ndarray:
+    def jacobian(
+        self, frame: str = TORCH_TIP, reference: pin.ReferenceFrame = LOCAL_WORLD_ALIGNED
+    ) -> np.ndarray:
         """The (6, nv) Jacobian of ``frame``, [linear; angular], in ``reference``.
 
         Columns follow the velocity layout of the model; the terrain columns
