@@ -3,8 +3,9 @@
 The arm's Jacobian (2.12) is singular at sin(theta3) = 0 (elbow straight) and
 its inverse (2.13) blows up there. Away from it the damped inverse equals the
 exact inverse; inside a band of the smallest singular value it blends in
-damping (Maciejewski and Klein's rule), so the result stays finite and its
-norm bounded by 1 / (2 * max_damping).
+damping (Maciejewski and Klein's rule), so the result stays finite: its norm is
+at most 1 / (2 md sqrt(1 - (md/th)^2)) for max_damping md and threshold th
+(57.7 with the defaults), and 1 / (2 md) at the singularity itself.
 """
 
 from __future__ import annotations

@@ -68,7 +68,9 @@ class RobotState:
         Raises:
             ConfigurationError: if q has the wrong size or non-finite entries.
         """
-        if check:
+        # Fast path (about 0.8 us, the full check takes 2): an array of the right shape
+        # with finite entries; anything else gets the full check, which raises saying why.
+        if check and not (isinstance(q, np.ndarray) and q.shape == self.q.shape and np.isfinite(q).all()):
             self.robot.check_configuration(q)
         self.q[:] = q
         pin.computeJointJacobians(self.model, self.data, self.q)
@@ -79,7 +81,7 @@ class RobotState:
     def placement(self, frame: str = TORCH_TIP) -> pin.SE3:
         """Placement of ``frame`` in the world (a copy)."""
         frame_id = self._torch_id if frame == TORCH_TIP else self.robot.frame_id(frame)
-        return pin.SE3(pin.updateFramePlacement(self.model, self.data, frame_id))
+        return pin.updateFramePlacement(self.model, self.data, frame_id).copy()
 
     def jacobian(
         self, frame: str = TORCH_TIP, reference: pin.ReferenceFrame = LOCAL_WORLD_ALIGNED
@@ -125,9 +127,10 @@ class RobotState:
         """The arm's task Jacobians in the moving frame: rows (x, z, pitch rate).
 
         Returns:
-            J_arm, shape (3, 3), columns joint2..joint4 (the Pinocchio form of 2.12
-            with theta1 held, the real joints' action); and J_terrain, shape (3, 2),
-            columns terrain_z and terrain_pitch.
+            J_arm, shape (3, 3), columns joint2..joint4: the real joints' action with
+            theta1 held (the thesis's 2.12 eliminates theta1 instead, and equals
+            J_arm minus the outer product of the theta1 column's (x, z, 0) with
+            (1, 1, 1)); and J_terrain, shape (3, 2), columns terrain_z and terrain_pitch.
         """
         jacobian = self.jacobian(frame)
         rotation_t = self.yaw_matrix().T
