@@ -1,0 +1,165 @@
+"""The actuator mapping (2.25), done right: platform inputs and a torch task to motor rates.
+
+The wheels follow from (v, w) by (2.1). The arm's three rates solve, in the
+moving frame (rows x, z and the pitch rate of link 4),
+``J_arm qdot_arm = [v_xm, v_zm, 0] - J_terrain [d0dot, theta1dot]``
+with Pinocchio's Jacobian of the torch tip (2.12), so the terrain's own motion of
+the torch is subtracted (the thesis's sign slip, MODEL.md errata) and link 4 stays
+level (2.7). This is :meth:`RobotState.arm_rates_for
+<wmm.robot.state.RobotState.arm_rates_for>` in scalar arithmetic: away from the
+singularity (a lower bound of the smallest singular value above the damping
+threshold) the 3x3 system is solved by Cramer's rule, which is the exact inverse
+the damped one equals there; near it the damped inverse is used. Optional rate
+limits scale (v, w) together (keeping the path's curvature) and the arm rates
+together (keeping the torch's direction), and say when they bound.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from wmm.robot.damped import damped_pinv
+from wmm.robot.model import TORCH_TIP
+from wmm.robot.state import RobotState
+
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+@dataclass(frozen=True, slots=True)
+class ActuatorRates:
+    """Motor rates for one command (2.25).
+
+    Attributes:
+        v: platform speed [m/s], after the wheel limit.
+        w: yaw rate [rad/s], after the wheel limit.
+        wheel_left: left wheel rate [rad/s].
+        wheel_right: right wheel rate [rad/s].
+        arm: joint2..joint4 rates [rad/s], after the joint limit.
+        damping: damping of the arm's inverse [m] (0 away from the singularity).
+        wheels_saturated: True when the wheel limit scaled (v, w) down.
+        arm_saturated: True when the joint limit scaled the arm rates down.
+    """
+
+    v: float
+    w: float
+    wheel_left: float
+    wheel_right: float
+    arm: tuple[float, float, float]
+    damping: float
+    wheels_saturated: bool
+    arm_saturated: bool
+
+
+class ActuatorMapping:
+    """Maps (v, w) and a moving-frame torch task to wheel and arm rates (2.1, 2.25).
+
+    Args:
+        state: the state whose kinematics are used (updated by its owner before each call).
+        wheel_limit: largest wheel rate [rad/s], or None for no limit.
+        joint_limit: largest arm joint rate [rad/s], or None for no limit.
+        threshold: singular value of J_arm where damping starts [m], as in
+            :func:`~wmm.robot.damped.damped_pinv`.
+        max_damping: damping at the singularity [m].
+    """
+
+    def __init__(
+        self,
+        state: RobotState,
+        *,
+        wheel_limit: float | None = None,
+        joint_limit: float | None = None,
+        threshold: float = 0.02,
+        max_damping: float = 0.01,
+    ) -> None:
+        self.state = state
+        self.wheel_limit = wheel_limit
+        self.joint_limit = joint_limit
+        self.threshold = threshold
+        self.max_damping = max_damping
+        robot = state.robot
+        self._model, self._data = state.model, state.data
+        self._tip = robot.frame_id(TORCH_TIP)
+        self._yaw = robot.q_index("base_yaw")
+        self._arm = [int(k) for k in state.arm_v]
+        self._terrain = [int(k) for k in state.terrain_v]
+        self._r = float(robot.params["r"])
+        self._b = float(robot.params["b"])
+
+    def task_jacobians(self) -> tuple[list[list[float]], list[list[float]]]:
+        """J_arm (3x3) and J_terrain (3x2) in the moving frame, rows (x, z, pitch), as lists."""
+        jacobian = pin.getFrameJacobian(self._model, self._data, self._tip, _WORLD_ALIGNED)
+        rows = jacobian[:5].tolist()
+        q = self.state.q
+        c, s = float(q[self._yaw]), float(q[self._yaw + 1])
+        lx, ly, lz, ax, ay = rows
+        arm = [[c * lx[k] + s * ly[k] for k in self._arm], [lz[k] for k in self._arm],
+               [c * ay[k] - s * ax[k] for k in self._arm]]  # fmt: skip
+        terrain = [[c * lx[k] + s * ly[k] for k in self._terrain], [lz[k] for k in self._terrain],
+                   [c * ay[k] - s * ax[k] for k in self._terrain]]  # fmt: skip
+        return arm, terrain
+
+    def arm_rates(
+        self, xdot: float, zdot: float, pitch_rate: float, d0dot: float, theta1dot: float
+    ) -> tuple[tuple[float, float, float], float]:
+        """Arm rates [rad/s] realising a moving-frame task (m/s, m/s, rad/s) over the terrain's motion.
+
+        Returns:
+            The rates of joint2..joint4 and the damping used [m].
+        """
+        a, t = self.task_jacobians()
+        b0 = xdot - t[0][0] * d0dot - t[0][1] * theta1dot
+        b1 = zdot - t[1][0] * d0dot - t[1][1] * theta1dot
+        b2 = pitch_rate - t[2][0] * d0dot - t[2][1] * theta1dot
+        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = a
+        # The adjugate (transposed cofactors): inverse = adj / det.
+        c00, c01, c02 = a11 * a22 - a12 * a21, a02 * a21 - a01 * a22, a01 * a12 - a02 * a11
+        c10, c11, c12 = a12 * a20 - a10 * a22, a00 * a22 - a02 * a20, a02 * a10 - a00 * a12
+        c20, c21, c22 = a10 * a21 - a11 * a20, a01 * a20 - a00 * a21, a00 * a11 - a01 * a10
+        det = a00 * c00 + a01 * c10 + a02 * c20
+        # sigma_min = |det| / (sigma_1 sigma_2) >= |det| / sqrt(sum of squared 2x2 minors).
+        minors2 = (c00 * c00 + c01 * c01 + c02 * c02 + c10 * c10 + c11 * c11 + c12 * c12
+                   + c20 * c20 + c21 * c21 + c22 * c22)  # fmt: skip
+        if det * det >= self.threshold * self.threshold * minors2:
+            return (
+                (c00 * b0 + c01 * b1 + c02 * b2) / det,
+                (c10 * b0 + c11 * b1 + c12 * b2) / det,
+                (c20 * b0 + c21 * b1 + c22 * b2) / det,
+            ), 0.0
+        inverse, damping = damped_pinv(np.array(a), threshold=self.threshold, max_damping=self.max_damping)
+        x = inverse @ np.array([b0, b1, b2])
+        return (float(x[0]), float(x[1]), float(x[2])), damping
+
+    def __call__(
+        self,
+        v: float,
+        w: float,
+        xdot: float,
+        zdot: float,
+        terrain_rates: tuple[float, float] = (0.0, 0.0),
+    ) -> ActuatorRates:
+        """Wheel and arm rates for platform inputs (v [m/s], w [rad/s]) and a torch task.
+
+        Args:
+            v: platform speed [m/s].
+            w: yaw rate [rad/s].
+            xdot: torch speed along the moving frame's x, v_xm [m/s].
+            zdot: vertical torch speed, v_zm [m/s].
+            terrain_rates: (d0dot [m/s], theta1dot [rad/s]) to compensate.
+        """
+        arm, damping = self.arm_rates(xdot, zdot, 0.0, terrain_rates[0], terrain_rates[1])
+        left, right = (v - self._b * w) / self._r, (v + self._b * w) / self._r
+        wheels_saturated = arm_saturated = False
+        limit = self.wheel_limit
+        if limit is not None and max(abs(left), abs(right)) > limit:
+            scale = limit / max(abs(left), abs(right))
+            v, w, left, right = v * scale, w * scale, left * scale, right * scale
+            wheels_saturated = True
+        limit = self.joint_limit
+        if limit is not None and max(abs(x) for x in arm) > limit:
+            scale = limit / max(abs(x) for x in arm)
+            arm = (arm[0] * scale, arm[1] * scale, arm[2] * scale)
+            arm_saturated = True
+        return ActuatorRates(v, w, left, right, arm, damping, wheels_saturated, arm_saturated)

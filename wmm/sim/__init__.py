@@ -1,0 +1,26 @@
+"""Closed-loop simulation: scenarios, the simulator and its results.
+
+:func:`simulate` runs a :class:`Scenario` with a controller (the thesis's Lyapunov
+law by default) and returns a :class:`SimulationResult`; :func:`preset` gives the
+thesis's chapter 4 scenarios (``"straight"`` and ``"arc"``).
+"""
+
+from wmm.sim.plant import Plant
+from wmm.sim.result import COLUMN_UNITS, COLUMNS, ResultFileError, SimulationResult
+from wmm.sim.scenario import PRESETS, Scenario, preset
+from wmm.sim.simulator import simulate
+from wmm.sim.summary import settling_time, summarize
+
+__all__ = [
+    "COLUMNS",
+    "COLUMN_UNITS",
+    "PRESETS",
+    "Plant",
+    "ResultFileError",
+    "Scenario",
+    "SimulationResult",
+    "preset",
+    "settling_time",
+    "simulate",
+    "summarize",
+]

@@ -1,0 +1,137 @@
+"""The plant: the whole configuration moved by held commands, the base as an exact unicycle.
+
+For constant (v, w) over a step h the platform centre runs on an arc (2.1): it
+turns by w h and moves along the chord of length ``v h sinc(w h / 2)`` in the
+direction ``phi + w h / 2``. :class:`Plant` feeds exactly that displacement (and
+the wheel and arm increments) to ``pin.integrate`` as the tangent vector, so the
+integrated configuration is the exact solution for the held command. The terrain's
+virtual joints d0 and theta1 are prescribed by the distance travelled s (MODEL.md
+section 4), never integrated.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from wmm.robot.model import RobotModel
+
+
+class Plant:
+    """Moves a configuration of ``robot`` under held commands over the floor ``terrain``.
+
+    Args:
+        robot: the loaded robot.
+        terrain: None (flat) or an object with ``height``, ``slope`` and ``curvature`` of s [m].
+        caster_offset: axle to caster distance c [m] for the two-contact pitch.
+        pitch_model: ``"two_contact"`` (``tan(-theta1) = (f(s) - f(s - c)) / c``) or
+            ``"point_slope"`` (``tan(-theta1) = f'(s)``).
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        terrain: Any = None,
+        *,
+        caster_offset: float = 0.2,
+        pitch_model: str = "two_contact",
+    ) -> None:
+        self.model = robot.model
+        self.terrain = terrain
+        self.caster_offset = caster_offset
+        self.two_contact = pitch_model == "two_contact"
+        self.bx, self.by, self.yaw = (robot.v_index(n) for n in ("base_x", "base_y", "base_yaw"))
+        self.tz, self.tp = robot.v_index("terrain_z"), robot.v_index("terrain_pitch")
+        self.tz_q, self.tp_q = robot.q_index("terrain_z"), robot.q_index("terrain_pitch")
+        self.yaw_q = robot.q_index("base_yaw")
+        self.arm = [robot.v_index(n) for n in ("joint2", "joint3", "joint4")]
+        self.wheels = [robot.v_index(n) for n in ("wheel_left", "wheel_right")]
+        self._dq = np.zeros(robot.nv)
+
+    # -- the floor --------------------------------------------------------------------
+
+    def terrain_joints(self, s: float) -> tuple[float, float]:
+        """(d0 [m], theta1 [rad]) after a travel s [m]; (0, 0) on flat ground."""
+        f = self.terrain
+        if f is None:
+            return 0.0, 0.0
+        c = self.caster_offset
+        u = (float(f.height(s)) - float(f.height(s - c))) / c if self.two_contact else float(f.slope(s))
+        return float(f.height(s)), -math.atan(u)
+
+    def terrain_rates(self, s: float, v: float) -> tuple[float, float]:
+        """(d0dot [m/s], theta1dot [rad/s]) at travel s [m] and speed v [m/s] (chain rule)."""
+        f = self.terrain
+        if f is None:
+            return 0.0, 0.0
+        c = self.caster_offset
+        if self.two_contact:
+            u = (float(f.height(s)) - float(f.height(s - c))) / c
+            u_s = (float(f.slope(s)) - float(f.slope(s - c))) / c
+        else:
+            u, u_s = float(f.slope(s)), float(f.curvature(s))
+        return float(f.slope(s)) * v, -u_s * v / (1.0 + u * u)
+
+    # -- motion -----------------------------------------------------------------------
+
+    def hold(
+        self,
+        q: np.ndarray,
+        s: float,
+        v: float,
+        w: float,
+        arm_rates: tuple[float, float, float],
+        wheel_rates: tuple[float, float],
+        h: float,
+    ) -> tuple[np.ndarray, float]:
+        """One step h [s] with (v, w, arm and wheel rates) held: the exact unicycle arc.
+
+        Returns:
+            The new configuration and the new travel s [m].
+        """
+        dq = self._dq
+        half = 0.5 * w * h
+        sinc = 1.0 - half * half / 6.0 if abs(half) < 1e-4 else math.sin(half) / half
+        chord = v * h * sinc
+        ch, sh = math.cos(half), math.sin(half)
+        c, sn = float(q[self.yaw_q]), float(q[self.yaw_q + 1])
+        dq[self.bx] = chord * (c * ch - sn * sh)  # along phi + w h / 2
+        dq[self.by] = chord * (sn * ch + c * sh)
+        dq[self.yaw] = 2.0 * half
+        for k, rate in zip(self.arm, arm_rates, strict=True):
+            dq[k] = rate * h
+        for k, rate in zip(self.wheels, wheel_rates, strict=True):
+            dq[k] = rate * h
+        s_next = s + v * h
+        if self.terrain is not None:
+            d0, theta1 = self.terrain_joints(s_next)
+            dq[self.tz] = d0 - float(q[self.tz_q])
+            dq[self.tp] = theta1 - float(q[self.tp_q])
+        return pin.integrate(self.model, q, dq), s_next
+
+    def velocity(
+        self,
+        q: np.ndarray,
+        s: float,
+        v: float,
+        w: float,
+        arm_rates: tuple[float, float, float],
+        wheel_rates: tuple[float, float],
+    ) -> np.ndarray:
+        """The generalised velocity (size nv) at q: the unicycle (2.1), the floor's rates and the arm's."""
+        dq = np.zeros(self.model.nv)
+        dq[self.bx] = v * float(q[self.yaw_q])
+        dq[self.by] = v * float(q[self.yaw_q + 1])
+        dq[self.yaw] = w
+        dq[self.arm] = arm_rates
+        dq[self.wheels] = wheel_rates
+        dq[self.tz], dq[self.tp] = self.terrain_rates(s, v)
+        return dq
+
+    def snap_terrain(self, q: np.ndarray, s: float) -> None:
+        """Set the virtual joints of q (in place) to their prescribed values at travel s."""
+        if self.terrain is not None:
+            q[self.tz_q], q[self.tp_q] = self.terrain_joints(s)

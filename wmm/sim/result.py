@@ -1,0 +1,186 @@
+"""The record of one closed-loop run: :class:`SimulationResult`, saved and loaded.
+
+A result is three things: ``columns``, 1-D arrays sampled at every control
+period (or every integration step when asked), all in SI units (see
+:data:`COLUMN_UNITS`); ``summary``, the numbers one quotes about a run (see
+:func:`wmm.sim.summary.summarize`); and ``metadata``, what produced it.
+
+On disk a result is a folder with ``timeseries.csv`` (one header row, then one
+row per sample, floats written with ``repr`` so that loading is exact) and
+``summary.json`` (``{"summary": ..., "metadata": ...}``). Both files are written
+to a temporary file in the same folder and renamed into place, so a reader never
+sees half a file.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from wmm.exceptions import WmmError
+
+TIMESERIES = "timeseries.csv"
+SUMMARY = "summary.json"
+
+#: The columns every simulation records, with their units.
+COLUMN_UNITS: Mapping[str, str] = MappingProxyType(
+    {
+        "t": "s",
+        "e1": "m",  # (2.16), along the heading
+        "e2": "m",  # (2.16), to the left of the heading
+        "e3": "m",  # (2.16), vertical
+        "e4": "rad",  # (2.16), wrapped to (-pi, pi]
+        "V": "m^2",  # (2.19)
+        "v": "m/s",
+        "w": "rad/s",
+        "v_xm": "m/s",  # (2.21), arm speed along the moving frame's x
+        "v_zm": "m/s",  # vertical arm command, moving frame
+        "x_c": "m",
+        "y_c": "m",
+        "phi": "rad",
+        "d0": "m",
+        "theta1": "rad",
+        "theta2": "rad",
+        "theta3": "rad",
+        "theta4": "rad",
+        "theta2_rate": "rad/s",
+        "theta3_rate": "rad/s",
+        "theta4_rate": "rad/s",
+        "wheel_left": "rad/s",  # wheel RATES
+        "wheel_right": "rad/s",
+        "torch_x": "m",
+        "torch_y": "m",
+        "torch_z": "m",
+        "ref_x": "m",
+        "ref_y": "m",
+        "ref_z": "m",
+        "v_r": "m/s",
+        "w_r": "rad/s",
+        "P_mx": "m",  # torch tip in the moving frame (2.8 to 2.10)
+        "P_my": "m",
+        "ref_speed": "m/s",  # norm of the seam's velocity
+        "torch_speed": "m/s",  # norm of the torch tip's world velocity
+        "position_error": "m",  # 3-D distance torch tip to reference point
+        "damping": "m",  # damping of the arm's inverse (0 away from singularity)
+        "saturated": "-",  # 1 when a rate limit bound at this sample
+    }
+)
+COLUMNS: tuple[str, ...] = tuple(COLUMN_UNITS)
+
+
+class ResultFileError(WmmError):
+    """A saved result that cannot be read: missing file, bad header, ragged rows."""
+
+
+@dataclass(frozen=True, eq=False)
+class SimulationResult:
+    """The record of one run: time series, summary numbers and provenance.
+
+    Attributes:
+        columns: name -> 1-D float array, all of the same length, read-only. Always
+            holds :data:`COLUMNS`; a controller may add more.
+        summary: the run's numbers (peaks, RMS, settling time, ...), JSON types only.
+        metadata: scenario and controller names, gains, periods, parameters, version.
+    """
+
+    columns: Mapping[str, np.ndarray]
+    summary: Mapping[str, object]
+    metadata: Mapping[str, object]
+
+    def __post_init__(self) -> None:
+        frozen: dict[str, np.ndarray] = {}
+        lengths = set()
+        for name, values in self.columns.items():
+            array = np.array(values, dtype=float).reshape(-1)
+            array.setflags(write=False)
+            frozen[name] = array
+            lengths.add(array.size)
+        if len(lengths) > 1:
+            raise ResultFileError(f"columns of different lengths: {sorted(lengths)}")
+        object.__setattr__(self, "columns", MappingProxyType(frozen))
+        object.__setattr__(self, "summary", MappingProxyType(dict(self.summary)))
+        object.__setattr__(self, "metadata", MappingProxyType(dict(self.metadata)))
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        """The column ``name`` (read-only array)."""
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise KeyError(f"no column {name!r}; the result has: {', '.join(self.columns)}") from None
+
+    def __len__(self) -> int:
+        """Number of samples."""
+        return next(iter(self.columns.values())).size if self.columns else 0
+
+    @property
+    def t(self) -> np.ndarray:
+        """Sample times [s]."""
+        return self.columns["t"]
+
+    def save(self, directory: str | os.PathLike[str]) -> Path:
+        """Write ``timeseries.csv`` and ``summary.json`` into ``directory`` (created if needed).
+
+        Returns:
+            The folder written.
+        """
+        folder = Path(directory)
+        folder.mkdir(parents=True, exist_ok=True)
+        names = list(self.columns)
+        buffer = io.StringIO()
+        buffer.write(",".join(names) + "\n")
+        for row in zip(*(self.columns[name].tolist() for name in names), strict=True):
+            buffer.write(",".join(map(repr, row)) + "\n")
+        _write_atomic(folder / TIMESERIES, buffer.getvalue())
+        document = {"summary": dict(self.summary), "metadata": dict(self.metadata)}
+        _write_atomic(folder / SUMMARY, json.dumps(document, indent=2, sort_keys=False) + "\n")
+        return folder
+
+    @classmethod
+    def load(cls, directory: str | os.PathLike[str]) -> SimulationResult:
+        """Read a result written by :meth:`save`; floats round-trip exactly.
+
+        Raises:
+            ResultFileError: if a file is missing or malformed.
+        """
+        folder = Path(directory)
+        try:
+            text = (folder / TIMESERIES).read_text()
+            document = json.loads((folder / SUMMARY).read_text())
+        except (OSError, json.JSONDecodeError) as error:
+            raise ResultFileError(f"cannot read a result from {folder}: {error}") from None
+        rows = list(csv.reader(io.StringIO(text)))
+        if not rows:
+            raise ResultFileError(f"{folder / TIMESERIES} is empty")
+        header, body = rows[0], rows[1:]
+        if any(len(row) != len(header) for row in body):
+            raise ResultFileError(f"{folder / TIMESERIES} has rows of a different width than its header")
+        try:
+            data = np.array([[float(cell) for cell in row] for row in body], dtype=float)
+        except ValueError as error:
+            raise ResultFileError(f"{folder / TIMESERIES}: {error}") from None
+        data = data.reshape(len(body), len(header))
+        columns = {name: data[:, k] for k, name in enumerate(header)}
+        return cls(columns, document.get("summary", {}), document.get("metadata", {}))
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", newline="") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
