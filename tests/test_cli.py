@@ -149,7 +149,7 @@ def test_simulate_default_folder_is_named(tmp_path, monkeypatch, capsys):
         ["straight", "--duration", "-1"],
         ["straight", "--duration", "nan"],
         ["straight", "--control-period", "0"],
-        ["straight", "--controller", "qp"],
+        ["straight", "--controller", "pid"],
         ["straight", "--set", "k9=1"],
         ["straight", "--set", "k1=-3"],
         ["straight", "--set", "l1=abc"],

@@ -9,11 +9,11 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 from wmm.cli.export_urdf import add_set_argument
+from wmm.control.factory import CONTROLLERS, make_controller
 from wmm.exceptions import ParameterError, SimulationError
 
 #: Where results go without ``--out``: ``wmm-results/SCENARIO`` under the working folder.
 DEFAULT_ROOT = Path("wmm-results")
-CONTROLLERS = ("lyapunov",)
 EXIT_SIMULATION_FAILED = 1
 _GAINS = ("k1", "k2", "k3", "k4", "k5")
 _WORDS = {"pitch_model": ("two_contact", "point_slope"), "compensation": ("true", "off")}
@@ -65,7 +65,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_ROOT}/SCENARIO)")
     parser.add_argument("--duration", metavar="S", help="simulated time [s] (default: the preset's, 60)")
     parser.add_argument("--control-period", metavar="S", help="controller period [s] (default: 0.01)")
-    parser.add_argument("--controller", default="lyapunov", help="controller: lyapunov (default)")
+    parser.add_argument(
+        "--controller", default="lyapunov", help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov)"
+    )
     add_set_argument(parser)
     parser.set_defaults(handler=run)
     parser.epilog = (
@@ -146,7 +148,7 @@ def run(args: argparse.Namespace) -> int:
     result: SimulationResult | None
     failure: SimulationError | None = None
     try:
-        result = simulate(scenario)
+        result = simulate(scenario, make_controller(args.controller, scenario))
     except SimulationError as error:
         result, failure = (error.partial if isinstance(error.partial, SimulationResult) else None), error
     if result is not None and len(result) > 0:

@@ -1,0 +1,34 @@
+"""Controllers by name, for the command line and sweeps."""
+
+from __future__ import annotations
+
+from wmm.control.controller import Controller
+from wmm.exceptions import ParameterError
+
+CONTROLLERS = ("lyapunov", "qp")
+
+
+def make_controller(name: str, scenario: object | None = None) -> Controller:
+    """A controller by name, set up for ``scenario`` (its gains, saturation, control period).
+
+    Args:
+        name: ``lyapunov`` (the thesis's law, 2.21) or ``qp`` (the resolved-rate QP).
+        scenario: a :class:`~wmm.sim.scenario.Scenario`, or None for the defaults.
+
+    Raises:
+        ParameterError: an unknown name.
+    """
+    if name == "lyapunov":
+        from wmm.control.lyapunov import LyapunovController
+
+        if scenario is None:
+            return LyapunovController()
+        return LyapunovController(
+            getattr(scenario, "gains", None), saturate=bool(getattr(scenario, "saturate", False))
+        )
+    if name == "qp":
+        from wmm.control.qp import QPController
+
+        period = float(getattr(scenario, "control_period", 0.01)) if scenario is not None else 0.01
+        return QPController(control_period=period)
+    raise ParameterError("controller", name, "one of " + ", ".join(CONTROLLERS))

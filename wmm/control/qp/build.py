@@ -1,0 +1,243 @@
+"""Build the resolved-rate QP of one control step from the robot state and the seam.
+
+Variables ``u = (v, w, qdot_2, qdot_3, qdot_4)``: the platform's inputs with the
+nonholonomic base built in (2.1), and the arm's rates. With J the torch tip's
+Pinocchio Jacobian (world-aligned) and S the map from u to the generalised
+velocity, the tip's twist is ``J S u + J_terrain zeta``, zeta the terrain's
+(d0dot, theta1dot), fed forward.
+
+Tasks, each a weighted least-squares residual on a desired velocity:
+
+- position (3 rows): ``pdot = pdot_ref + k_p (p_ref - p)``;
+- orientation (3 rows): ``omega = (0, 0, w_r) + k_o vee(skew(R_ref R^T))``, R_ref the
+  torch's level orientation turned to the seam's heading; the vertical row is
+  the heading, the horizontal rows keep link 4 level and the torch's angle to
+  the wall;
+- reach (1 row): ``Pdot_mx = k_l (P_mx* - P_mx)``, the target P_mx* the
+  start's reach on a straight seam and about 0 on a curve (the torch must come
+  abeam the axle there, MODEL.md section 5);
+- regularisation towards the feed-forward (the platform riding along at a
+  fixed posture).
+
+Constraints: wheel rates (from the description's limits), arm rates, and arm
+positions turned into rate bounds over one control period; optionally
+acceleration bounds around the previous command.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+
+from wmm.control.errors import wrap_angle
+from wmm.control.qp.problem import QPProblem
+from wmm.control.qp.settings import QPSettings
+from wmm.exceptions import ConfigurationError
+from wmm.paths.reference import SeamReference
+from wmm.robot.model import ARM_JOINTS, TORCH_TIP
+from wmm.robot.state import RobotState
+
+_NO_DRIFT = [0.0] * 6
+VARIABLES = ("v", "w") + tuple(f"{joint}_rate" for joint in ARM_JOINTS)
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+class QPBuilder:
+    """Builds the QP of each control step for one robot state.
+
+    Args:
+        state: the state the simulator updates; read at every :meth:`build`.
+        settings: gains, weights and limits.
+        control_period: the period the command is held for [s] (position limits
+            become rate bounds over it).
+    """
+
+    def __init__(self, state: RobotState, settings: QPSettings, control_period: float) -> None:
+        robot = state.robot
+        self.state = state
+        self.settings = settings
+        self.control_period = control_period
+        self._tip = robot.frame_id(TORCH_TIP)
+        self._bx, self._by, self._yaw = (robot.v_index(j) for j in ("base_x", "base_y", "base_yaw"))
+        self._yaw_q = robot.q_index("base_yaw")
+        self._x_q, self._y_q = robot.q_index("base_x"), robot.q_index("base_y")
+        self._arm_v = state.arm_v
+        self._arm_q = np.array([robot.q_index(j) for j in ARM_JOINTS])
+        self._terrain_v = state.terrain_v
+        params = robot.params
+        self._r, self._b = float(params["r"]), float(params["b"])
+        self._wheel_limit = float(params["wheel_velocity_limit"]) if settings.wheel_limits else math.inf
+        model = robot.model
+        lower, upper = model.lowerPositionLimit[self._arm_q], model.upperPositionLimit[self._arm_q]
+        margin = settings.limit_margin * (upper - lower)
+        self._q_lower, self._q_upper = lower + margin, upper - margin
+        rate = model.velocityLimit[self._arm_v] if settings.joint_limits else np.full(3, math.inf)
+        self._rate_limit = np.where(rate > 0.0, rate, math.inf)
+        v_max = self._r * self._wheel_limit
+        self._platform_limits = (v_max, v_max / self._b)
+        self._arm_limits = list(
+            zip(
+                self._arm_q.tolist(),
+                self._q_lower.tolist(),
+                self._q_upper.tolist(),
+                self._rate_limit.tolist(),
+                strict=True,
+            )
+        )
+        self._wheel_rows = (
+            np.array([[1.0, -self._b], [-1.0, self._b], [1.0, self._b], [-1.0, -self._b]]) / self._r
+        )
+        # The torch's orientation in the moving frame when link 4 is level (2.7),
+        # and its reach there: taken at the description's level start posture.
+        level = RobotState(robot)
+        self._rotation_home = level.yaw_matrix().T @ level.placement(TORCH_TIP).rotation
+        self._reach_home = float(level.torch_in_moving_frame()[0])
+        self._previous: np.ndarray | None = None
+        # Work arrays, reused every step.
+        self._selection = np.zeros((robot.nv, 5))
+        self._selection[self._yaw, 1] = 1.0
+        for column, index in enumerate(self._arm_v, start=2):
+            self._selection[index, column] = 1.0
+        self._no_drift = np.zeros(6)
+        # Least squares as ||W u - W d||^2: 7 task rows, then 5 regularisation rows.
+        weights = [settings.position_weight] * 3 + [settings.level_weight] * 2
+        weights += [settings.heading_weight, settings.lever_weight]
+        self._sqrt_weights = np.sqrt(np.array(weights))[:, None]
+        self._scale = np.concatenate(
+            (self._sqrt_weights[:, 0], np.full(5, math.sqrt(settings.regularisation)))
+        )
+        self._weighted = np.zeros((12, 5))
+        self._weighted[7:] = math.sqrt(settings.regularisation) * np.eye(5)
+        self._projection = np.zeros((7, 6))
+        self._projection[:6] = np.eye(6)
+        self._G = np.hstack((self._wheel_rows, np.zeros((4, 3))))
+        self._h = np.full(4, self._wheel_limit if math.isfinite(self._wheel_limit) else 1e30)
+        self.errors: tuple[float, float, float, float, float, float] = (math.nan,) * 6
+
+    @property
+    def wheel_limit(self) -> float:
+        """The wheel rate limit in force [rad/s] (inf when off)."""
+        return self._wheel_limit
+
+    def wheel_rates(self, v: float, w: float) -> tuple[float, float]:
+        """(left, right) wheel rates [rad/s] for (v [m/s], w [rad/s]) (2.1)."""
+        return (v - self._b * w) / self._r, (v + self._b * w) / self._r
+
+    def remember(self, u: np.ndarray) -> None:
+        """Keep the last command, around which acceleration bounds are centred."""
+        if self.settings.acceleration_limit is not None:
+            self._previous = np.array(u, dtype=float)
+
+    def reach_target(self, curvature: float) -> float:
+        """P_mx* [m]: the home reach on a straight seam, 0 on a curve (abeam the axle)."""
+        return self._reach_home if abs(curvature) < self.settings.straight_curvature else 0.0
+
+    def build(self, reference: SeamReference, terrain_rates: tuple[float, float] = (0.0, 0.0)) -> QPProblem:
+        """The QP of the current state against ``reference`` (a scalar-time reference).
+
+        Also leaves the tracking errors (2.16) of this instant in :attr:`errors`.
+        The arithmetic is scalar where numpy's per-call cost would dominate: this
+        runs every control period.
+
+        Raises:
+            ConfigurationError: a non-finite reference or terrain rate.
+        """
+        st, cfg = self.state, self.settings
+        q = st.q
+        c, s = float(q[self._yaw_q]), float(q[self._yaw_q + 1])
+        jacobian = pin.getFrameJacobian(st.model, st.data, self._tip, _WORLD_ALIGNED)
+        placement = st.data.oMf[self._tip]
+        selection = self._selection
+        selection[self._bx, 0], selection[self._by, 0] = c, s
+        a = jacobian @ selection  # J S: columns v, w, arm (the wheels do not move the tip)
+        d0dot, theta1dot = terrain_rates
+        if not math.isfinite(d0dot + theta1dot):
+            raise ConfigurationError(f"non-finite terrain rates {terrain_rates}")
+        if d0dot != 0.0 or theta1dot != 0.0:
+            t0, t1 = self._terrain_v
+            drift = (jacobian[:, t0] * d0dot + jacobian[:, t1] * theta1dot).tolist()
+        else:
+            drift = _NO_DRIFT
+
+        speed, turn = float(reference.speed), float(reference.turn_rate)
+        x, y, z = placement.translation.tolist()
+        x_r, y_r, z_r = reference.position.tolist()
+        vx_r, vy_r, vz_r = reference.velocity.tolist()
+        heading_ref = float(reference.heading)
+        if not math.isfinite(x_r + y_r + z_r + vx_r + vy_r + vz_r + speed + turn + heading_ref):
+            raise ConfigurationError(f"non-finite seam reference at t = {reference.time}")
+        # Orientation error: the axis times the sine of the angle of R_ref R^T (the
+        # vee of its skew part), R_ref = R_z(phi_r) R_home; the sine, like the
+        # thesis's sin e4, and exact to first order.
+        cr, sr = math.cos(heading_ref), math.sin(heading_ref)
+        (m00, m01, m02), (m10, m11, m12), (m20, m21, _) = (
+            self._rotation_home @ placement.rotation.T
+        ).tolist()
+        ox = 0.5 * (m21 - (sr * m02 + cr * m12))
+        oy = 0.5 * ((cr * m02 - sr * m12) - m20)
+        oz = 0.5 * ((sr * m00 + cr * m10) - (cr * m01 - sr * m11))
+
+        offset_x, offset_y = x - float(q[self._x_q]), y - float(q[self._y_q])
+        reach = c * offset_x + s * offset_y  # P_mx (2.14 inverted)
+        lateral = c * offset_y - s * offset_x  # P_my
+        dx, dy, dz = x_r - x, y_r - y, z_r - z
+        e1, e2 = c * dx + s * dy, c * dy - s * dx  # (2.16)
+        self.errors = (e1, e2, dz, wrap_angle(heading_ref - math.atan2(s, c)), reach, lateral)
+
+        # Rows: the tip's twist (6), then Pdot_mx, the arm's share of c*xdot + s*ydot.
+        projection = self._projection
+        projection[6, 0], projection[6, 1] = c, s
+        weighted = self._weighted
+        np.multiply(projection @ a, self._sqrt_weights, out=weighted[:7])
+        weighted[6, 0] = weighted[6, 1] = 0.0
+        kp, ko = cfg.position_gain, cfg.orientation_gain
+        curvature = turn / speed if speed > 0.0 else 0.0
+        # Guidance for the heading (the thesis's w of 2.21): turn towards the seam in
+        # proportion to the lateral error, since near P_mx = 0 turning does not move
+        # the torch sideways now, only later, which an instantaneous QP cannot see.
+        desired = [
+            vx_r + kp * dx - drift[0],
+            vy_r + kp * dy - drift[1],
+            vz_r + kp * dz - drift[2],
+            ko * ox - drift[3],
+            ko * oy - drift[4],
+            turn + ko * oz + cfg.lateral_gain * speed * e2 - drift[5],
+            cfg.lever_gain * (self.reach_target(curvature) - reach) - c * drift[0] - s * drift[1],
+            # regularisation towards the feed-forward: riding along at a fixed posture (2.15)
+            speed + turn * lateral,
+            turn,
+            0.0,
+            0.0,
+            0.0,
+        ]
+        target = self._scale * np.array(desired)
+        hessian = weighted.T @ weighted
+        gradient = weighted.T @ target
+        gradient *= -1.0
+        lower, upper = self._bounds(q)
+        return QPProblem(hessian, gradient, self._G, self._h, lower, upper, VARIABLES)
+
+    def _bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds of u: platform speeds from the wheel limit, arm rates from rate and position limits."""
+        v_max, w_max = self._platform_limits
+        lower, upper = [-v_max, -w_max], [v_max, w_max]
+        if self.settings.joint_limits:
+            # Position limits as rate bounds over one period, within the rate limits
+            # (scalar arithmetic: three joints cost less than numpy's call overhead).
+            inverse_dt = 1.0 / self.control_period
+            for index, low, high, rate in self._arm_limits:
+                angle = float(q[index])
+                lower.append(min(max((low - angle) * inverse_dt, -rate), rate))
+                upper.append(min(max((high - angle) * inverse_dt, -rate), rate))
+        else:
+            lower += [-rate for *_, rate in self._arm_limits]
+            upper += [rate for *_, rate in self._arm_limits]
+        lower_array, upper_array = np.array(lower), np.array(upper)
+        if self.settings.acceleration_limit is not None and self._previous is not None:
+            step = self.settings.acceleration_limit * self.control_period
+            lower_array = np.maximum(lower_array, self._previous - step)
+            upper_array = np.minimum(upper_array, self._previous + step)
+            lower_array = np.minimum(lower_array, upper_array)
+        return lower_array, upper_array

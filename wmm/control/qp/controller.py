@@ -1,0 +1,81 @@
+"""The QP-based resolved-rate controller, on the same protocol as the Lyapunov law."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+
+from wmm.control.controller import Command, Controller, Observation
+from wmm.control.qp.build import QPBuilder
+from wmm.control.qp.settings import QPSettings
+from wmm.control.qp.solvers import QPSolver, make_solver
+from wmm.exceptions import check_positive
+from wmm.robot.state import RobotState
+
+
+class QPController(Controller):
+    """Each control period, one QP for (v, w) and the arm rates, solved to optimality.
+
+    Args:
+        settings: gains, weights, limits and the solver's name.
+        control_period: how long each command is held [s]; the simulator sets it
+            from the scenario when it differs.
+    """
+
+    name = "qp"
+
+    def __init__(self, settings: QPSettings | None = None, *, control_period: float = 0.01) -> None:
+        self.settings = settings if settings is not None else QPSettings()
+        self.control_period = check_positive("control_period", control_period)
+        self.solver: QPSolver = make_solver(self.settings.solver)
+        self._builder: QPBuilder | None = None
+
+    @property
+    def parameters(self) -> Mapping[str, object]:
+        """Settings and period, for a result's metadata."""
+        return {**self.settings.as_dict(), "control_period": self.control_period}
+
+    def reset(self, state: RobotState) -> None:
+        """Bind the builder to ``state`` and a fresh solver."""
+        self._builder = QPBuilder(state, self.settings, self.control_period)
+        self.solver = make_solver(self.settings.solver)
+
+    def step(self, observation: Observation) -> Command:
+        """Build and solve this period's QP.
+
+        Raises:
+            NoSolution: if the solver finds no optimal solution (its status is kept).
+            ConfigurationError: if the problem holds NaN (refused before the solver).
+        """
+        builder = self._builder
+        if builder is None or builder.state is not observation.state:
+            self.reset(observation.state)
+            builder = self._builder
+            assert builder is not None
+        problem = builder.build(observation.reference, observation.terrain_rates)
+        # The builder refused non-finite inputs, so the problem is finite: no second check.
+        u = self.solver.solve(problem, check=False).unwrap(problem)
+        builder.remember(u)
+        e1, e2, e3, e4, _, _ = builder.errors
+        v, w, *arm = u.tolist()
+        left, right = builder.wheel_rates(v, w)
+        limit = builder.wheel_limit * (1.0 - 1e-9)
+        lower, upper = problem.lb.tolist(), problem.ub.tolist()
+        arm_bound = any(arm[k] <= lower[2 + k] + 1e-12 or arm[k] >= upper[2 + k] - 1e-12 for k in range(3))
+        return Command(
+            v=v,
+            w=w,
+            arm_rates=np.array(arm),
+            wheel_rates=np.array((left, right)),
+            e1=e1,
+            e2=e2,
+            e3=e3,
+            e4=e4,
+            V=math.nan,
+            v_xm=math.nan,
+            v_zm=math.nan,
+            wheels_saturated=max(abs(left), abs(right)) >= limit,
+            arm_saturated=arm_bound,
+        )
