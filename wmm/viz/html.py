@@ -1,0 +1,131 @@
+"""Self-contained HTML: a meshcat scene, with its animation, that replays offline in any browser.
+
+The page inlines meshcat's viewer bundle (three.js included, ``main.min.js``, about
+850 kB) and the scene's commands, msgpack-packed as meshcat's server sends them,
+base64 in a JSON array (``<script id="wmm-scene" type="application/json">``). It
+loads nothing from the network. :func:`export_html` writes it atomically.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from wmm.robot.model import RobotModel
+from wmm.viz._backend import import_meshcat
+
+SCENE_ID = "wmm-scene"
+BACKGROUND = "#eceff3"  # a light grey, far from the robot's colours
+
+_TEMPLATE = """<!DOCTYPE html>
+<html>
+<head>
+<meta charset="utf-8">
+<title>{title}</title>
+<style>
+body {{ margin: 0; background: {background}; }}
+#meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
+</style>
+</head>
+<body>
+<div id="meshcat-pane"></div>
+<script>
+{bundle}
+</script>
+<script id="{scene_id}" type="application/json">{commands}</script>
+<script>
+var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
+var commands = JSON.parse(document.getElementById("{scene_id}").textContent);
+for (var i = 0; i < commands.length; i++) {{
+  var text = atob(commands[i]);
+  var bytes = new Uint8Array(text.length);
+  for (var j = 0; j < text.length; j++) {{ bytes[j] = text.charCodeAt(j); }}
+  viewer.handle_command_bytearray(bytes);
+}}
+</script>
+</body>
+</html>
+"""
+
+
+def viewer_bundle() -> str:
+    """The meshcat viewer bundle (three.js included), as its package ships it."""
+    meshcat = import_meshcat()
+    path = Path(str(meshcat.__file__)).parent / "viewer" / "dist" / "main.min.js"
+    return path.read_text(encoding="utf-8").replace("</script", "<\\/script")
+
+
+def scene_html(commands: Sequence[bytes], *, title: str = "wmm") -> str:
+    """An HTML page that rebuilds a scene from packed meshcat commands (``SceneRecorder.commands()``).
+
+    Args:
+        commands: msgpack-packed meshcat commands, replayed in order.
+        title: the page's title (HTML-escaped).
+    """
+    import html
+
+    encoded = json.dumps([base64.b64encode(command).decode("ascii") for command in commands])
+    return _TEMPLATE.format(
+        title=html.escape(title),
+        background=BACKGROUND,
+        bundle=viewer_bundle(),
+        scene_id=SCENE_ID,
+        commands=encoded,
+    )
+
+
+def export_html(
+    results: Any,
+    path: str | os.PathLike[str],
+    *,
+    robot: RobotModel | None = None,
+    title: str | None = None,
+    **options: Any,
+) -> Path:
+    """Write results (or replays) as a self-contained HTML animation, atomically.
+
+    Args:
+        results: a :class:`~wmm.sim.result.SimulationResult`, several, or
+            :class:`~wmm.viz.animation.Replay` objects (overlaid, each under its name).
+        path: the file to write; its folder must exist.
+        robot: the robot drawn; loaded from the first result's description parameters if None.
+        title: the page's title; the first result's scenario name if None.
+        **options: passed to :func:`~wmm.viz.animation.show_replays` (``fps``,
+            ``terrain``, ``follow``, ``play``, ``trace_step``, ``error_scale``).
+
+    Returns:
+        The file written.
+    """
+    from wmm.robot.model import load_robot
+    from wmm.viz.animation import as_replays, show_replays
+    from wmm.viz.viewer import Viewer
+
+    replays = as_replays(results)
+    metadata = replays[0].result.metadata
+    if robot is None:
+        robot = load_robot(**dict(metadata.get("description_parameters", {}) or {}))  # type: ignore[call-overload]
+    viewer = Viewer(robot)
+    show_replays(viewer, replays, **options)
+    text = viewer.html(title=title or f"wmm: {metadata.get('scenario', replays[0].name)}")
+    return write_atomic(path, text)
+
+
+def write_atomic(path: str | os.PathLike[str], text: str) -> Path:
+    """Write ``text`` (UTF-8) through a temporary file in the same folder and a rename."""
+    target = Path(path)
+    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, target)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    return target
