@@ -132,12 +132,12 @@ class SimulationError(WmmError):
         super().__init__(f"at t = {time:.3f} s: {message}")
 
 
-def check_finite(name: str, value: float) -> float:
+def check_finite(name: str, value: object) -> float:
     """Return ``value`` as a float, or raise :class:`ParameterError` if it is not finite."""
     import math
 
     try:
-        number = float(value)
+        number = float(value)  # type: ignore[arg-type]  # anything float() takes
     except (TypeError, ValueError):
         raise ParameterError(name, value, "a real number") from None
     if not math.isfinite(number):

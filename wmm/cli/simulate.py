@@ -66,8 +66,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--duration", metavar="S", help="simulated time [s] (default: the preset's, 60)")
     parser.add_argument("--control-period", metavar="S", help="controller period [s] (default: 0.01)")
     parser.add_argument(
-        "--controller", default="lyapunov", help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov)"
+        "--controller",
+        default="lyapunov",
+        help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov)",
     )
+    parser.add_argument("--html", metavar="FILE", help="write the replay here (default: DIR/replay.html)")
+    parser.add_argument("--no-html", action="store_true", help="write no replay (it needs meshcat)")
     add_set_argument(parser)
     parser.set_defaults(handler=run)
     parser.epilog = (
@@ -155,15 +159,28 @@ def run(args: argparse.Namespace) -> int:
         result.save(folder)
         if len(result) > 1:
             write_thesis_figures(result, folder, seam=seam)
+        replay = _write_replay(result, folder, args, scenario)
         name = args.scenario + (" (stopped early: partial)" if failure else "")
         print(format_summary(result.summary, scenario=name))
         first, last = FIGURES[seam][0][0], FIGURES[seam][-1][0]
         where = "" if args.out else " (the default folder; choose another with --out)"
         print(f"wrote {folder}{where}: timeseries.csv, summary.json, Figs. {first} to {last} as PNG")
+        if replay is not None:
+            print(f"wrote {replay}: the run as a self-contained replay, for any browser")
     if failure is not None:
         print(f"wmm simulate: error: {failure}", file=sys.stderr)
         return EXIT_SIMULATION_FAILED
     return 0
+
+
+def _write_replay(result: object, folder: Path, args: argparse.Namespace, scenario: object) -> Path | None:
+    """The replay HTML: ``--html FILE``, else ``replay.html`` in the folder; None with ``--no-html``."""
+    if args.no_html:
+        return None
+    from wmm.viz import export_html
+
+    path = Path(args.html) if args.html else folder / "replay.html"
+    return export_html(result, path, terrain=getattr(scenario, "terrain", None))
 
 
 def format_summary(summary: Mapping[str, object], *, scenario: str | None = None) -> str:

@@ -130,6 +130,7 @@ class Parameters(Mapping[str, Value]):
     """
 
     __slots__ = ("_values",)
+    _values: MappingProxyType[str, Value]
 
     def __init__(self, values: Mapping[str, Value]) -> None:
         """Wrap already complete values; prefer :meth:`from_overrides`, which checks."""

@@ -13,6 +13,7 @@ import xml.dom.minidom
 from functools import lru_cache
 from pathlib import Path
 
+from wmm._atomic import write_text_atomic
 from wmm._resources import xacro_file
 from wmm.description.parameters import Parameters
 from wmm.exceptions import DescriptionError
@@ -71,20 +72,10 @@ def export_urdf(path: str | Path, params: Parameters | None = None) -> Path:
     Raises:
         DescriptionError: if the file cannot be written.
     """
-    import os
-    import tempfile
-
     target = Path(path)
     text = render_urdf(params)
-    temporary: str | None = None
     try:
-        target.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent)
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.replace(temporary, target)
+        write_text_atomic(target, text)
     except OSError as error:
-        if temporary is not None and os.path.exists(temporary):
-            os.unlink(temporary)
         raise DescriptionError(f"cannot write {target}: {error}", element=str(target)) from None
     return target

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from wmm.dynamics._io import write_atomic
+from wmm._atomic import write_bytes_atomic
 from wmm.dynamics.study import DisturbanceStudy
 
 if TYPE_CHECKING:
@@ -85,4 +85,4 @@ def write_disturbance_figure(study: DisturbanceStudy, path: str | os.PathLike[st
     """
     buffer = io.BytesIO()
     disturbance_figure(study).savefig(buffer, format="png", dpi=DPI)
-    return write_atomic(path, buffer.getvalue())
+    return write_bytes_atomic(path, buffer.getvalue())

@@ -36,7 +36,7 @@ from typing import ClassVar
 import numpy as np
 from numpy.typing import ArrayLike
 
-from wmm.dynamics._io import write_atomic
+from wmm._atomic import write_text_atomic
 from wmm.dynamics.disturbance import disturbance_torques
 from wmm.dynamics.motion import terrain_motion
 from wmm.exceptions import ParameterError, check_positive
@@ -137,7 +137,7 @@ class DisturbanceStudy:
         Raises:
             OSError: the file cannot be written.
         """
-        return write_atomic(path, self.csv_text().encode("utf-8"))
+        return write_text_atomic(path, self.csv_text())
 
     def table(self) -> str:
         """A text table of the peak dynamic and static torques [N m], one row per (period, speed)."""

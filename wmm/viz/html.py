@@ -11,11 +11,11 @@ from __future__ import annotations
 import base64
 import json
 import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from wmm._atomic import write_text_atomic
 from wmm.robot.model import RobotModel
 from wmm.viz._backend import import_meshcat
 
@@ -112,20 +112,4 @@ def export_html(
     viewer = Viewer(robot)
     show_replays(viewer, replays, **options)
     text = viewer.html(title=title or f"wmm: {metadata.get('scenario', replays[0].name)}")
-    return write_atomic(path, text)
-
-
-def write_atomic(path: str | os.PathLike[str], text: str) -> Path:
-    """Write ``text`` (UTF-8) through a temporary file in the same folder and a rename."""
-    target = Path(path)
-    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-    return target
+    return write_text_atomic(path, text)

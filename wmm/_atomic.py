@@ -1,4 +1,4 @@
-"""Atomic file writes for the dynamics records: a temporary file, then a rename."""
+"""Atomic file writes, for every file wmm writes: a temporary file in the same folder, then a rename."""
 
 from __future__ import annotations
 
@@ -14,11 +14,11 @@ def _file_mode() -> int:
     return 0o666 & ~umask
 
 
-#: mkstemp makes 0o600 files; the records are meant to be read like any other output.
+#: mkstemp makes 0o600 files; wmm's outputs are meant to be read like any other file.
 _MODE = _file_mode()
 
 
-def write_atomic(path: str | os.PathLike[str], payload: bytes) -> Path:
+def write_bytes_atomic(path: str | os.PathLike[str], payload: bytes) -> Path:
     """Write ``payload`` to ``path`` through a temporary file in the same folder and a rename.
 
     A reader never sees half a file, and an old file stays whole if writing fails.
@@ -44,3 +44,8 @@ def write_atomic(path: str | os.PathLike[str], payload: bytes) -> Path:
         Path(temporary).unlink(missing_ok=True)
         raise
     return target
+
+
+def write_text_atomic(path: str | os.PathLike[str], text: str) -> Path:
+    """:func:`write_bytes_atomic` of ``text`` in UTF-8, newlines as given."""
+    return write_bytes_atomic(path, text.encode("utf-8"))
