@@ -77,6 +77,9 @@ class QPBuilder:
         self._rate_limit = np.where(rate > 0.0, rate, math.inf)
         v_max = self._r * self._wheel_limit
         self._platform_limits = (v_max, v_max / self._b)
+        self._lower_rates = np.concatenate(((-v_max, -v_max / self._b), -self._rate_limit))
+        self._upper_rates = np.concatenate(((v_max, v_max / self._b), self._rate_limit))
+        self._lower_rates.flags.writeable = self._upper_rates.flags.writeable = False
         self._arm_limits = list(
             zip(
                 self._arm_q.tolist(),
@@ -100,20 +103,21 @@ class QPBuilder:
         self._selection[self._yaw, 1] = 1.0
         for column, index in enumerate(self._arm_v, start=2):
             self._selection[index, column] = 1.0
-        self._no_drift = np.zeros(6)
-        # Least squares as ||W u - W d||^2: 7 task rows, then 5 regularisation rows.
-        weights = [settings.position_weight] * 3 + [settings.level_weight] * 2
-        weights += [settings.heading_weight, settings.lever_weight]
-        self._sqrt_weights = np.sqrt(np.array(weights))[:, None]
-        self._scale = np.concatenate(
-            (self._sqrt_weights[:, 0], np.full(5, math.sqrt(settings.regularisation)))
-        )
-        self._weighted = np.zeros((12, 5))
-        self._weighted[7:] = math.sqrt(settings.regularisation) * np.eye(5)
-        self._projection = np.zeros((7, 6))
-        self._projection[:6] = np.eye(6)
+        # Square roots of the weights, folded into the rows of A and d.
+        self._w_position = math.sqrt(settings.position_weight)
+        self._w_level = math.sqrt(settings.level_weight)
+        self._w_heading = math.sqrt(settings.heading_weight)
+        self._w_reach = math.sqrt(settings.lever_weight)
+        self._w_reg = math.sqrt(settings.regularisation)
+        # rows @ J: the weighted twist (6 rows), then the reach row (c, s set per step).
+        weights = [self._w_position] * 3 + [self._w_level] * 2 + [self._w_heading]
+        self._rows = np.zeros((7, 6))
+        self._rows[:6] = np.diag(weights)
+        self._augmented = np.zeros((12, 6))  # [A | -d]: 7 task rows, 5 regularisation rows
+        self._augmented[7:, :5] = self._w_reg * np.eye(5)
         self._G = np.hstack((self._wheel_rows, np.zeros((4, 3))))
         self._h = np.full(4, self._wheel_limit if math.isfinite(self._wheel_limit) else 1e30)
+        self._h.flags.writeable = False  # daqp reads G itself, and needs it writeable
         self.errors: tuple[float, float, float, float, float, float] = (math.nan,) * 6
 
     @property
@@ -149,9 +153,6 @@ class QPBuilder:
         c, s = float(q[self._yaw_q]), float(q[self._yaw_q + 1])
         jacobian = pin.getFrameJacobian(st.model, st.data, self._tip, _WORLD_ALIGNED)
         placement = st.data.oMf[self._tip]
-        selection = self._selection
-        selection[self._bx, 0], selection[self._by, 0] = c, s
-        a = jacobian @ selection  # J S: columns v, w, arm (the wheels do not move the tip)
         d0dot, theta1dot = terrain_rates
         if not math.isfinite(d0dot + theta1dot):
             raise ConfigurationError(f"non-finite terrain rates {terrain_rates}")
@@ -184,57 +185,69 @@ class QPBuilder:
         lateral = c * offset_y - s * offset_x  # P_my
         dx, dy, dz = x_r - x, y_r - y, z_r - z
         e1, e2 = c * dx + s * dy, c * dy - s * dx  # (2.16)
-        self.errors = (e1, e2, dz, wrap_angle(heading_ref - math.atan2(s, c)), reach, lateral)
+        e4 = heading_ref - math.atan2(s, c)
+        if not -math.pi < e4 <= math.pi:
+            e4 = wrap_angle(e4)
+        self.errors = (e1, e2, dz, e4, reach, lateral)
 
-        # Rows: the tip's twist (6), then Pdot_mx, the arm's share of c*xdot + s*ydot.
-        projection = self._projection
-        projection[6, 0], projection[6, 1] = c, s
-        weighted = self._weighted
-        np.multiply(projection @ a, self._sqrt_weights, out=weighted[:7])
-        weighted[6, 0] = weighted[6, 1] = 0.0
+        # Least squares ||A u - d||^2 from one buffer [A | -d]: P = A^T A, q = -A^T d. A's rows
+        # (weights folded in): the tip's twist J S (6; the wheels do not move the tip),
+        # Pdot_mx (the arm's share of c xdot + s ydot), and the regularisation.
+        selection, rows = self._selection, self._rows
+        selection[self._bx, 0], selection[self._by, 0] = c, s
+        rows[6, 0], rows[6, 1] = self._w_reach * c, self._w_reach * s
+        augmented = self._augmented
+        augmented[:7, :5] = (rows @ jacobian) @ selection
+        augmented[6, 0] = augmented[6, 1] = 0.0
         kp, ko = cfg.position_gain, cfg.orientation_gain
+        w_p, w_l, w_h, w_r, w_e = self._w_position, self._w_level, self._w_heading, self._w_reach, self._w_reg
         curvature = turn / speed if speed > 0.0 else 0.0
         # Guidance for the heading (the thesis's w of 2.21): turn towards the seam in
         # proportion to the lateral error, since near P_mx = 0 turning does not move
         # the torch sideways now, only later, which an instantaneous QP cannot see.
-        desired = [
-            vx_r + kp * dx - drift[0],
-            vy_r + kp * dy - drift[1],
-            vz_r + kp * dz - drift[2],
-            ko * ox - drift[3],
-            ko * oy - drift[4],
-            turn + ko * oz + cfg.lateral_gain * speed * e2 - drift[5],
-            cfg.lever_gain * (self.reach_target(curvature) - reach) - c * drift[0] - s * drift[1],
-            # regularisation towards the feed-forward: riding along at a fixed posture (2.15)
-            speed + turn * lateral,
-            turn,
+        augmented[:, 5] = (
+            -w_p * (vx_r + kp * dx - drift[0]),
+            -w_p * (vy_r + kp * dy - drift[1]),
+            -w_p * (vz_r + kp * dz - drift[2]),
+            -w_l * (ko * ox - drift[3]),
+            -w_l * (ko * oy - drift[4]),
+            -w_h * (turn + ko * oz + cfg.lateral_gain * speed * e2 - drift[5]),
+            -w_r * (cfg.lever_gain * (self.reach_target(curvature) - reach) - c * drift[0] - s * drift[1]),
+            # towards the feed-forward: riding along at a fixed posture (2.15)
+            -w_e * (speed + turn * lateral),
+            -w_e * turn,
             0.0,
             0.0,
             0.0,
-        ]
-        target = self._scale * np.array(desired)
-        hessian = weighted.T @ weighted
-        gradient = weighted.T @ target
-        gradient *= -1.0
+        )
+        a_t = augmented[:, :5].T
+        hessian, gradient = a_t @ augmented[:, :5], a_t @ augmented[:, 5]
         lower, upper = self._bounds(q)
         return QPProblem(hessian, gradient, self._G, self._h, lower, upper, VARIABLES)
 
     def _bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Bounds of u: platform speeds from the wheel limit, arm rates from rate and position limits."""
-        v_max, w_max = self._platform_limits
-        lower, upper = [-v_max, -w_max], [v_max, w_max]
+        """Bounds of u: platform speeds from the wheel limit, arm rates from rate and position limits.
+
+        Position limits become rate bounds over one period. Far from every limit
+        (the common case) the bounds are the rate limits, shared read-only arrays.
+        """
+        lower_array, upper_array = self._lower_rates, self._upper_rates
         if self.settings.joint_limits:
-            # Position limits as rate bounds over one period, within the rate limits
-            # (scalar arithmetic: three joints cost less than numpy's call overhead).
-            inverse_dt = 1.0 / self.control_period
+            dt = self.control_period
+            near = False
             for index, low, high, rate in self._arm_limits:
                 angle = float(q[index])
-                lower.append(min(max((low - angle) * inverse_dt, -rate), rate))
-                upper.append(min(max((high - angle) * inverse_dt, -rate), rate))
-        else:
-            lower += [-rate for *_, rate in self._arm_limits]
-            upper += [rate for *_, rate in self._arm_limits]
-        lower_array, upper_array = np.array(lower), np.array(upper)
+                if not low + rate * dt <= angle <= high - rate * dt:
+                    near = True
+            if near:
+                inverse_dt = 1.0 / dt
+                v_max, w_max = self._platform_limits
+                lower, upper = [-v_max, -w_max], [v_max, w_max]
+                for index, low, high, rate in self._arm_limits:
+                    angle = float(q[index])
+                    lower.append(min(max((low - angle) * inverse_dt, -rate), rate))
+                    upper.append(min(max((high - angle) * inverse_dt, -rate), rate))
+                lower_array, upper_array = np.array(lower), np.array(upper)
         if self.settings.acceleration_limit is not None and self._previous is not None:
             step = self.settings.acceleration_limit * self.control_period
             lower_array = np.maximum(lower_array, self._previous - step)

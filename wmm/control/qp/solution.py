@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -10,9 +10,8 @@ from wmm.control.qp.problem import QPProblem
 from wmm.exceptions import NoSolution
 
 
-@dataclass(frozen=True, eq=False)
-class QPSolution:
-    """A solver's answer.
+class QPSolution(NamedTuple):
+    """A solver's answer (a named tuple: immutable, and cheap to make every control step).
 
     Attributes:
         solver: the solver's name.

@@ -74,20 +74,32 @@ class DaqpSolver(QPSolver):
 
         self._daqp = daqp
         self._buffers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._bounds_of: tuple[int, int, int] | None = None
 
     def _solve(self, problem: QPProblem) -> QPSolution:
         n, m = problem.n, problem.h.shape[0]
         if self._buffers is None or self._buffers[0].shape != (n + m,):
             # Bounds first, then the rows of G; daqp takes infinite bounds as they are.
             self._buffers = (np.empty(n + m), np.full(n + m, -np.inf), np.zeros(n + m, dtype=np.int32))
+            self._bounds_of = None
         upper, lower, sense = self._buffers
-        upper[:n] = problem.ub
-        upper[n:] = problem.h
-        lower[:n] = problem.lb
-        x, _, flag, info = self._daqp.solve(problem.P, problem.q, problem.G, upper, lower, sense)
+        if self._bounds_of != (id(problem.ub), id(problem.lb), id(problem.h)):
+            upper[:n] = problem.ub
+            upper[n:] = problem.h
+            lower[:n] = problem.lb
+            # Read-only bounds (the builder's shared ones) cannot change under us.
+            frozen = not (
+                problem.ub.flags.writeable or problem.lb.flags.writeable or problem.h.flags.writeable
+            )
+            self._bounds_of = (id(problem.ub), id(problem.lb), id(problem.h)) if frozen else None
+        # daqp misreads arrays that are not C-contiguous (a view gave "nonconvex").
+        hessian, gradient = np.ascontiguousarray(problem.P), np.ascontiguousarray(problem.q)
+        x, _, flag, info = self._daqp.solve(
+            hessian, gradient, np.ascontiguousarray(problem.G), upper, lower, sense
+        )
         status = _DAQP_STATUS.get(int(flag), f"exit flag {flag}")
         found = status.startswith("optimal")
-        return QPSolution(self.name, status, found, np.array(x) if found else None, int(info["iterations"]))
+        return QPSolution(self.name, status, found, x if found else None, int(info["iterations"]))  # x is new
 
 
 class OsqpSolver(QPSolver):
