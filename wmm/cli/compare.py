@@ -1,0 +1,69 @@
+"""``wmm compare``: the controllers side by side on the same scenarios."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from wmm.control.factory import CONTROLLERS
+from wmm.exceptions import ParameterError
+
+DEFAULT_FOLDER = Path("wmm-results") / "compare"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``compare`` subcommand."""
+    from wmm.sim.compare import COMPARISON_SCENARIOS
+
+    parser = subparsers.add_parser(
+        "compare",
+        help="run the controllers on the same scenarios and print a table",
+        description="Run each controller on each scenario; print peak and RMS errors, settling, "
+        "peak rates, limit violations and the control-step time; write comparison.json and an "
+        "overlay plot.",
+    )
+    parser.add_argument(
+        "--scenarios",
+        default=",".join(COMPARISON_SCENARIOS),
+        help="comma-separated presets (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--controllers", default=",".join(CONTROLLERS), help="comma-separated (default: %(default)s)"
+    )
+    parser.add_argument("--duration", metavar="S", type=str, help="simulated time of each run [s]")
+    parser.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_FOLDER})")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the comparison, print the table, write the table and the figure."""
+    from dataclasses import asdict
+
+    from wmm._atomic import write_text_atomic
+    from wmm.control.factory import make_controller
+    from wmm.exceptions import check_positive
+    from wmm.plots.compare_figure import write_comparison_figure
+    from wmm.sim.compare import compare, format_table
+    from wmm.sim.scenario import PRESETS, preset
+
+    names = [name.strip() for name in args.scenarios.split(",") if name.strip()]
+    for name in names:
+        if name not in PRESETS:
+            raise ParameterError("--scenarios", name, "presets among " + ", ".join(PRESETS))
+    controllers = [name.strip() for name in args.controllers.split(",") if name.strip()]
+    for name in controllers:
+        if name not in CONTROLLERS:
+            raise ParameterError("--controllers", name, "among " + ", ".join(CONTROLLERS))
+    if not names or not controllers:
+        raise ParameterError("--scenarios/--controllers", "", "at least one of each")
+    changes = {} if args.duration is None else {"duration": check_positive("--duration", args.duration)}
+    scenarios = [preset(name, **changes) for name in names]
+    factories = {name: (lambda scenario, name=name: make_controller(name, scenario)) for name in controllers}
+    rows, results = compare(scenarios, factories)
+    print(format_table(rows))
+    folder = Path(args.out) if args.out else DEFAULT_FOLDER
+    write_text_atomic(folder / "comparison.json", json.dumps([asdict(row) for row in rows], indent=2) + "\n")
+    figure = write_comparison_figure(results, folder / "comparison.png")
+    print(f"wrote {folder / 'comparison.json'} and {figure}")
+    return 0
