@@ -19,20 +19,30 @@ from wmm.exceptions import (
     ValidationError,
     WmmError,
 )
+from wmm.control import Controller, LyapunovController, LyapunovGains
+from wmm.control.qp import QPController, QPSettings
 from wmm.robot import RobotModel, RobotState, load_robot
+from wmm.sim import Scenario, SimulationResult, preset, simulate
 
 __version__ = "0.1.0"
 
 __all__ = [
     "ConfigurationError",
+    "Controller",
     "DescriptionError",
     "FrameNotFound",
+    "LyapunovController",
+    "LyapunovGains",
     "NoSolution",
     "ParameterError",
     "Parameters",
+    "QPController",
+    "QPSettings",
     "RobotModel",
     "RobotState",
+    "Scenario",
     "SimulationError",
+    "SimulationResult",
     "SingularConfiguration",
     "SolverNotFound",
     "UnknownParameter",
@@ -42,5 +52,7 @@ __all__ = [
     "__version__",
     "export_urdf",
     "load_robot",
+    "preset",
     "render_urdf",
+    "simulate",
 ]

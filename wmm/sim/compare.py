@@ -114,7 +114,7 @@ def compare(
     rows: list[ComparisonRow] = []
     results: dict[tuple[str, str], SimulationResult] = {}
     for scenario in scenarios:
-        robot = load_robot(**dict(scenario.parameters))
+        robot = load_robot(None, **dict(scenario.parameters))
         for name, factory in controllers.items():
             timed = TimedController(factory(scenario))
             error: str | None = None

@@ -16,8 +16,6 @@ from wmm.control.qp.solvers import (
 )
 
 __all__ = [
-    "SOLVERS",
-    "VARIABLES",
     "DaqpSolver",
     "OsqpSolver",
     "ProxqpSolver",
@@ -28,5 +26,7 @@ __all__ = [
     "QPSolution",
     "QPSolver",
     "QpsolversSolver",
+    "SOLVERS",
+    "VARIABLES",
     "make_solver",
 ]
