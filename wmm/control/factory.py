@@ -5,14 +5,15 @@ from __future__ import annotations
 from wmm.control.controller import Controller
 from wmm.exceptions import ParameterError
 
-CONTROLLERS = ("lyapunov", "qp")
+CONTROLLERS = ("lyapunov", "qp", "lever")
 
 
 def make_controller(name: str, scenario: object | None = None) -> Controller:
     """A controller by name, set up for ``scenario`` (its gains, saturation, control period).
 
     Args:
-        name: ``lyapunov`` (the thesis's law, 2.21) or ``qp`` (the resolved-rate QP).
+        name: ``lyapunov`` (the thesis's law, 2.21), ``qp`` (the resolved-rate QP) or
+            ``lever`` (the QP in its lever-arm-aware mode, :meth:`QPSettings.lever_arm_aware`).
         scenario: a :class:`~wmm.sim.scenario.Scenario`, or None for the defaults.
 
     Raises:
@@ -26,9 +27,12 @@ def make_controller(name: str, scenario: object | None = None) -> Controller:
         return LyapunovController(
             getattr(scenario, "gains", None), saturate=bool(getattr(scenario, "saturate", False))
         )
-    if name == "qp":
-        from wmm.control.qp import QPController
+    if name in ("qp", "lever"):
+        from wmm.control.qp import QPController, QPSettings
 
         period = float(getattr(scenario, "control_period", 0.01)) if scenario is not None else 0.01
-        return QPController(control_period=period)
+        settings = QPSettings.lever_arm_aware() if name == "lever" else QPSettings()
+        controller = QPController(settings, control_period=period)
+        controller.name = name
+        return controller
     raise ParameterError("controller", name, "one of " + ", ".join(CONTROLLERS))

@@ -134,9 +134,19 @@ class QPBuilder:
         if self.settings.acceleration_limit is not None:
             self._previous = np.array(u, dtype=float)
 
-    def reach_target(self, curvature: float) -> float:
-        """P_mx* [m]: the home reach on a straight seam, 0 on a curve (abeam the axle)."""
-        return self._reach_home if abs(curvature) < self.settings.straight_curvature else 0.0
+    def reach_target(self, curvature: float, heading_error: float = 0.0) -> float:
+        """P_mx* [m]: the home reach on a straight seam, 0 on a curve (abeam the axle).
+
+        With ``retract_heading`` set, the target also shrinks linearly with the heading
+        error, to 0 at ``retract_heading``: with the torch abeam the axle the platform
+        can turn about the torch without swinging it (MODEL.md section 5).
+        """
+        if abs(curvature) >= self.settings.straight_curvature:
+            return 0.0
+        retract = self.settings.retract_heading
+        if retract is None:
+            return self._reach_home
+        return self._reach_home * max(0.0, 1.0 - abs(heading_error) / retract)
 
     def build(self, reference: SeamReference, terrain_rates: tuple[float, float] = (0.0, 0.0)) -> QPProblem:
         """The QP of the current state against ``reference`` (a scalar-time reference).
@@ -212,7 +222,8 @@ class QPBuilder:
             -w_l * (ko * ox - drift[3]),
             -w_l * (ko * oy - drift[4]),
             -w_h * (turn + ko * oz + cfg.lateral_gain * speed * e2 - drift[5]),
-            -w_r * (cfg.lever_gain * (self.reach_target(curvature) - reach) - c * drift[0] - s * drift[1]),
+            -w_r
+            * (cfg.lever_gain * (self.reach_target(curvature, e4) - reach) - c * drift[0] - s * drift[1]),
             # towards the feed-forward: riding along at a fixed posture (2.15)
             -w_e * (speed + turn * lateral),
             -w_e * turn,

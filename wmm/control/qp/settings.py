@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 
 from wmm.exceptions import ParameterError, check_nonnegative, check_positive
@@ -34,6 +35,8 @@ class QPSettings:
             with zero heading error only abeam the axle (MODEL.md section 5): any
             other target leaves a steady error (1.3 mm of reach left 2 mm of error
             on the 150 mm arc).
+        retract_heading: the heading error at which the reach target falls to 0 [rad],
+            or None (the target ignores the heading): the lever-arm-aware mode.
         wheel_limits: bound the wheel rates by the description's wheel_velocity_limit.
         joint_limits: bound the arm by its position and rate limits.
         acceleration_limit: largest change of each variable per second, or None
@@ -53,6 +56,7 @@ class QPSettings:
     lever_weight: float = 1e-2
     regularisation: float = 1e-5
     straight_curvature: float = 1e-3
+    retract_heading: float | None = None
     wheel_limits: bool = True
     joint_limits: bool = True
     acceleration_limit: float | None = None
@@ -77,10 +81,39 @@ class QPSettings:
             "limit_margin",
         ):
             check_nonnegative(name, getattr(self, name))
+        if self.retract_heading is not None:
+            check_positive("retract_heading", self.retract_heading)
         if self.acceleration_limit is not None:
             check_positive("acceleration_limit", self.acceleration_limit)
         if self.limit_margin >= 0.5:
             raise ParameterError("limit_margin", self.limit_margin, "a fraction in [0, 0.5)")
+
+    @classmethod
+    def lever_arm_aware(cls, **changes: object) -> QPSettings:
+        """The lever-arm-aware mode: retract the arm while the heading is off, turn, extend.
+
+        Turning the platform by e4 swings the torch sideways by about P_mx e4, which
+        the arm cannot undo (it moves only along x and z). With the reach target
+        falling to 0 as the heading error grows (``retract_heading`` = 3 deg), the QP
+        draws the torch in towards the axle, where the platform can turn about the
+        torch without swinging it, then reaches out again. Retracting while holding
+        the torch still makes the platform cover the same distance, so the pace is
+        set inside the QP by the wheel and joint limits, never clipped after it.
+        Stronger reach and position feedback (4 and 15 1/s) make the manoeuvre quick:
+        on table 4-1's starts the torch leaves its initial error by under 1 mm and
+        settles in 5 to 6 s (the thesis's law: 33 and 260 mm, 32 and 26 s).
+
+        Args:
+            **changes: fields to change from the mode's values.
+        """
+        values: dict[str, object] = {
+            "retract_heading": math.radians(3.0),
+            "lever_gain": 4.0,
+            "lever_weight": 0.1,
+            "position_gain": 15.0,
+        }
+        values.update(changes)
+        return cls(**values)  # type: ignore[arg-type]
 
     def as_dict(self) -> dict[str, object]:
         """The settings as JSON-friendly values."""
