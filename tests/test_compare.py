@@ -42,7 +42,7 @@ def test_cli_writes_table_and_figure(tmp_path, capsys):
     code = main(["compare", "--scenarios", "straight", "--duration", "1", "--out", str(tmp_path)])
     assert code == 0
     rows = json.loads((tmp_path / "comparison.json").read_text())
-    assert {row["controller"] for row in rows} == {"lyapunov", "qp"}
+    assert {row["controller"] for row in rows} == {"lyapunov", "qp", "lever"}
     assert (tmp_path / "comparison.png").stat().st_size > 10_000
     assert "straight" in capsys.readouterr().out
 
