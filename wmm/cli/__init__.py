@@ -16,7 +16,7 @@ from collections.abc import Sequence
 from wmm.exceptions import WmmError
 
 # Subcommand modules, in the order ``wmm --help`` lists them.
-COMMANDS = ("simulate", "compare", "disturbance", "export_urdf", "pose", "view")
+COMMANDS = ("simulate", "compare", "disturbance", "sweep", "export_urdf", "pose", "view")
 EXIT_USER_ERROR = 2
 
 

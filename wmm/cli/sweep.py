@@ -1,0 +1,148 @@
+"""``wmm sweep``: sweeps of closed-loop runs; ``wmm sweep convergence`` maps the convergence region."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from wmm.exceptions import ParameterError
+
+#: Where the table and the figure go without ``--out``.
+DEFAULT_OUT = Path("wmm-results") / "sweep"
+STEM = "convergence"
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    """Add the ``sweep`` subcommand and its studies."""
+    parser = subparsers.add_parser(
+        "sweep",
+        help="sweeps of closed-loop runs (convergence region, ...)",
+        description="Sweeps of closed-loop runs, on all cores or a Dask cluster.",
+    )
+    studies = parser.add_subparsers(dest="study", metavar="STUDY")
+    study = studies.add_parser(
+        "convergence",
+        help="settling time and peak error over the start's position and heading deviations",
+        description="Runs a grid of starts (position offset x heading offset) and writes "
+        f"{STEM}.csv (and {STEM}.parquet with pyarrow) and {STEM}.png; prints a summary.",
+    )
+    study.add_argument(
+        "--positions",
+        default="0:0.02:21",
+        metavar="LO:HI:N",
+        help="position offsets [m], N values from LO to HI (default: 0:0.02:21)",
+    )
+    study.add_argument(
+        "--headings",
+        default="0:0.3:21",
+        metavar="LO:HI:N",
+        help="heading offsets [rad], N values from LO to HI (default: 0:0.3:21)",
+    )
+    study.add_argument(
+        "--direction",
+        default=None,
+        metavar="RAD",
+        help="direction of the position offset from the seam's heading [rad] (default: the thesis's)",
+    )
+    study.add_argument("--seam", default="straight", metavar="SEAM", help="straight (default) or arc")
+    study.add_argument(
+        "--duration", default="60", metavar="S", help="simulated time per run [s] (default: 60)"
+    )
+    study.add_argument(
+        "--engine",
+        default="processes",
+        metavar="ENGINE",
+        help="serial, processes (default: all cores) or dask",
+    )
+    study.add_argument("--workers", default=None, metavar="N", help="worker processes (default: all cores)")
+    study.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDR",
+        help="a running Dask scheduler (default: a local cluster on 127.0.0.1)",
+    )
+    study.add_argument("--batch", action="store_true", help="the closed-form batch path (fast; flat ground)")
+    study.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_OUT})")
+    study.add_argument("--no-progress", action="store_true", help="no progress bar")
+    study.set_defaults(handler=run)
+    parser.set_defaults(handler=_need_study(parser))
+
+
+def _need_study(parser: argparse.ArgumentParser):  # noqa: ANN202 - a handler
+    def handler(args: argparse.Namespace) -> int:
+        parser.print_help()
+        return 2
+
+    return handler
+
+
+def parse_range(option: str, text: str, unit: str) -> np.ndarray:
+    """``LO:HI:N`` to N evenly spaced values from LO to HI (or one number to itself).
+
+    Raises:
+        ParameterError: naming the option, for anything else.
+    """
+    expected = f"LO:HI:N, finite numbers [{unit}] and an integer N >= 1, e.g. 0:0.02:21"
+    parts = text.split(":")
+    try:
+        if len(parts) == 1:
+            values = np.array([float(parts[0])])
+        elif len(parts) == 3:
+            count = int(parts[2])
+            if count < 1:
+                raise ValueError
+            values = np.linspace(float(parts[0]), float(parts[1]), count)
+        else:
+            raise ValueError
+    except ValueError:
+        raise ParameterError(option, text, expected) from None
+    if not np.all(np.isfinite(values)):
+        raise ParameterError(option, text, expected)
+    return values
+
+
+def _number(option: str, text: str, unit: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise ParameterError(option, text, f"a finite number [{unit}]") from None
+    if not math.isfinite(value):
+        raise ParameterError(option, text, f"a finite number [{unit}]")
+    return value
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``wmm sweep convergence``."""
+    from wmm.sweep.studies import convergence_region
+
+    positions = parse_range("--positions", args.positions, "m")
+    headings = parse_range("--headings", args.headings, "rad")
+    fixed: dict[str, object] = {"seam": args.seam, "duration": _number("--duration", args.duration, "s")}
+    if args.direction is not None:
+        fixed["position_direction"] = _number("--direction", args.direction, "rad")
+    workers = None
+    if args.workers is not None:
+        try:
+            workers = int(args.workers)
+        except ValueError:
+            raise ParameterError("--workers", args.workers, "an integer >= 1") from None
+    region = convergence_region(
+        positions,
+        headings,
+        fixed=fixed,  # type: ignore[arg-type]  # checked by the sweep
+        engine=args.engine,
+        workers=workers,
+        scheduler=args.scheduler,
+        batch=args.batch,
+        progress=False if args.no_progress else None,
+    )
+    out = Path(args.out) if args.out else DEFAULT_OUT
+    paths = region.table.write(out, stem=STEM)
+    paths.append(region.write_figure(out / f"{STEM}.png"))
+    print(region.describe())
+    for path in paths:
+        print(f"wrote {path}")
+    return 0

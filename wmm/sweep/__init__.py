@@ -1,0 +1,55 @@
+"""Sweeps at scale: grids and random samples of runs, on one core, all cores or a Dask cluster.
+
+- :class:`Sweep`: a grid (:meth:`Sweep.grid`) or a seeded sample (:meth:`Sweep.sample`)
+  over :data:`PARAMETERS` (start deviations, gains, floor, speed, controller, ...);
+  each run a picklable :class:`RunSpec`;
+- :func:`run_sweep`: the runs on an engine (:class:`SerialEngine`, :class:`ProcessEngine`,
+  :class:`DaskEngine`, or any ``concurrent.futures.Executor``), per run or through the
+  closed-form batch path (:func:`simulate_batch`), into a :class:`SweepTable`;
+- studies: :func:`convergence_region`, :func:`gain_sensitivity`, :func:`terrain_sweep`.
+"""
+
+from wmm.sweep.batch import BATCH_COLUMNS, BatchResult, batch_unsupported, simulate_batch
+from wmm.sweep.dask_engine import DaskEngine
+from wmm.sweep.engine import ENGINES, Engine, TaskFailure, make_engine
+from wmm.sweep.local import ExecutorEngine, ProcessEngine, SerialEngine
+from wmm.sweep.parameters import PARAMETERS, SweepParameter, build_scenario, full_values
+from wmm.sweep.progress import Progress
+from wmm.sweep.runner import run_batch, run_sweep
+from wmm.sweep.space import Sweep
+from wmm.sweep.spec import METRICS, RunRecord, RunSpec, run_spec
+from wmm.sweep.studies import ConvergenceRegion, convergence_region, gain_sensitivity, terrain_sweep
+from wmm.sweep.table import SweepTable, TableFileError
+
+__all__ = [
+    "BATCH_COLUMNS",
+    "BatchResult",
+    "ConvergenceRegion",
+    "DaskEngine",
+    "ENGINES",
+    "Engine",
+    "ExecutorEngine",
+    "METRICS",
+    "PARAMETERS",
+    "ProcessEngine",
+    "Progress",
+    "RunRecord",
+    "RunSpec",
+    "SerialEngine",
+    "Sweep",
+    "SweepParameter",
+    "SweepTable",
+    "TableFileError",
+    "TaskFailure",
+    "batch_unsupported",
+    "build_scenario",
+    "convergence_region",
+    "full_values",
+    "gain_sensitivity",
+    "make_engine",
+    "run_batch",
+    "run_spec",
+    "run_sweep",
+    "simulate_batch",
+    "terrain_sweep",
+]
