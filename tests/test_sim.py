@@ -135,7 +135,7 @@ def test_save_load_round_trip(robot, tmp_path):
         {"duration": float("nan")},
         {"control_period": 0.0},
         {"integration_step": 0.003},
-        {"compensation": "estimated"},
+        {"compensation": "estimated", "estimator": "kalman"},  # 'estimated' itself is valid now
         {"compensation": "sometimes"},
         {"start_pose": (0.0, float("nan"), 0.0)},
         {"terrain": object()},

@@ -34,12 +34,19 @@ class Observation:
         reference: the seam's reference at ``time``.
         terrain_rates: (d0dot [m/s], theta1dot [rad/s]), true or estimated,
             as the scenario's compensation says; (0, 0) when compensation is off.
+        terrain_gradient: (dd0/ds [-], dtheta1/ds [rad/m]), the virtual joints'
+            derivatives over the travel, when known (true compensation), else None.
+            The floor's rates are this gradient times the platform speed v, which
+            the controller itself computes: a controller that does so should use
+            ``terrain_gradient * v`` (its own v) instead of ``terrain_rates``, which
+            then hold the gradient times the previous command's speed.
     """
 
     time: float
     state: RobotState
     reference: SeamReference
     terrain_rates: tuple[float, float] = (0.0, 0.0)
+    terrain_gradient: tuple[float, float] | None = None
 
     @property
     def q(self) -> np.ndarray:

@@ -138,7 +138,9 @@ class LyapunovController(Controller):
         v_xm = g.k5 * w * e2
         v = v_r * cos4 + w * P_my - v_xm + g.k1 * e1
         v_zm = float(ref.vertical_rate) + g.k3 * e3
-        rates = mapping(v, w, v_xm, v_zm, observation.terrain_rates)  # (2.25)
+        # v does not depend on the arm command, so the floor's rates at this very v
+        # (terrain_gradient * v) are known before the arm is solved: no fixed point.
+        rates = mapping(v, w, v_xm, v_zm, observation.terrain_rates, observation.terrain_gradient)  # (2.25)
         return Command(
             v=rates.v,
             w=rates.w,

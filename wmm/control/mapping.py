@@ -139,17 +139,23 @@ class ActuatorMapping:
         xdot: float,
         zdot: float,
         terrain_rates: tuple[float, float] = (0.0, 0.0),
+        terrain_gradient: tuple[float, float] | None = None,
     ) -> ActuatorRates:
         """Wheel and arm rates for platform inputs (v [m/s], w [rad/s]) and a torch task.
+
+        The wheel limit is applied first, so that a terrain gradient is multiplied
+        by the speed the platform will actually hold.
 
         Args:
             v: platform speed [m/s].
             w: yaw rate [rad/s].
             xdot: torch speed along the moving frame's x, v_xm [m/s].
             zdot: vertical torch speed, v_zm [m/s].
-            terrain_rates: (d0dot [m/s], theta1dot [rad/s]) to compensate.
+            terrain_rates: (d0dot [m/s], theta1dot [rad/s]) to compensate, used
+                when ``terrain_gradient`` is None.
+            terrain_gradient: (dd0/ds [-], dtheta1/ds [rad/m]); if given, the
+                rates compensated are this gradient times the (limited) speed v.
         """
-        arm, damping = self.arm_rates(xdot, zdot, 0.0, terrain_rates[0], terrain_rates[1])
         left, right = (v - self._b * w) / self._r, (v + self._b * w) / self._r
         wheels_saturated = arm_saturated = False
         limit = self.wheel_limit
@@ -157,6 +163,9 @@ class ActuatorMapping:
             scale = limit / max(abs(left), abs(right))
             v, w, left, right = v * scale, w * scale, left * scale, right * scale
             wheels_saturated = True
+        if terrain_gradient is not None:
+            terrain_rates = (terrain_gradient[0] * v, terrain_gradient[1] * v)
+        arm, damping = self.arm_rates(xdot, zdot, 0.0, terrain_rates[0], terrain_rates[1])
         limit = self.joint_limit
         if limit is not None and max(abs(x) for x in arm) > limit:
             scale = limit / max(abs(x) for x in arm)

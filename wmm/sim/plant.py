@@ -62,8 +62,13 @@ class Plant:
         u = (float(f.height(s)) - float(f.height(s - c))) / c if self.two_contact else float(f.slope(s))
         return float(f.height(s)), -math.atan(u)
 
-    def terrain_rates(self, s: float, v: float) -> tuple[float, float]:
-        """(d0dot [m/s], theta1dot [rad/s]) at travel s [m] and speed v [m/s] (chain rule)."""
+    def terrain_gradient(self, s: float) -> tuple[float, float]:
+        """(dd0/ds [-], dtheta1/ds [rad/m]) at travel s [m]; (0, 0) on flat ground.
+
+        The virtual joints depend on the travel alone, so their rates are this
+        gradient times the speed: ``d0dot = f'(s) v``, ``theta1dot = -u'(s) v / (1 + u^2)``
+        with ``u = tan(-theta1)`` (chain rule).
+        """
         f = self.terrain
         if f is None:
             return 0.0, 0.0
@@ -73,7 +78,12 @@ class Plant:
             u_s = (float(f.slope(s)) - float(f.slope(s - c))) / c
         else:
             u, u_s = float(f.slope(s)), float(f.curvature(s))
-        return float(f.slope(s)) * v, -u_s * v / (1.0 + u * u)
+        return float(f.slope(s)), -u_s / (1.0 + u * u)
+
+    def terrain_rates(self, s: float, v: float) -> tuple[float, float]:
+        """(d0dot [m/s], theta1dot [rad/s]) at travel s [m] and speed v [m/s] (chain rule)."""
+        d0_s, theta1_s = self.terrain_gradient(s)
+        return d0_s * v, theta1_s * v
 
     # -- motion -----------------------------------------------------------------------
 

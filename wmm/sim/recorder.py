@@ -55,9 +55,25 @@ class Recorder:
         self._arm_q = [robot.q_index(n) for n in ("joint2", "joint3", "joint4")]
 
     def record(
-        self, t: float, state: RobotState, ref: SeamReference, cmd: Command, velocity: np.ndarray
+        self,
+        t: float,
+        state: RobotState,
+        ref: SeamReference,
+        cmd: Command,
+        velocity: np.ndarray,
+        believed_terrain: tuple[float, float] = (0.0, 0.0),
     ) -> None:
-        """Append the sample at time t [s]: state, reference, command and the generalised velocity."""
+        """Append the sample at time t [s]: state, reference, command and the generalised velocity.
+
+        Args:
+            t: time [s].
+            state: the state, kinematics computed.
+            ref: the seam's reference at t.
+            cmd: the command held from t.
+            velocity: the generalised velocity (size nv) at t.
+            believed_terrain: (d0 [m], theta1 [rad]) as the controller knows them
+                (``d0_est``, ``theta1_est``).
+        """
         q = state.q.tolist()
         ix, iy, iyaw, iz, ip = self._q
         x_c, y_c, c, s = q[ix], q[iy], q[iyaw], q[iyaw + 1]
@@ -78,6 +94,7 @@ class Recorder:
             c * px + s * py, c * py - s * px, float(np.linalg.norm(ref.velocity)),
             float(np.linalg.norm(torch_velocity)), math.sqrt(dx * dx + dy * dy + dz * dz),
             cmd.damping, 1.0 if cmd.wheels_saturated or cmd.arm_saturated else 0.0,
+            float(believed_terrain[0]), float(believed_terrain[1]),
         )  # fmt: skip
         self.rows.append(row)
 
@@ -92,6 +109,6 @@ _ORDER = (
     "t", "e1", "e2", "e3", "e4", "V", "v", "w", "v_xm", "v_zm", "x_c", "y_c", "phi", "d0", "theta1",
     "theta2", "theta3", "theta4", "theta2_rate", "theta3_rate", "theta4_rate", "wheel_left", "wheel_right",
     "torch_x", "torch_y", "torch_z", "ref_x", "ref_y", "ref_z", "v_r", "w_r", "P_mx", "P_my",
-    "ref_speed", "torch_speed", "position_error", "damping", "saturated",
+    "ref_speed", "torch_speed", "position_error", "damping", "saturated", "d0_est", "theta1_est",
 )  # fmt: skip
 assert set(_ORDER) == set(COLUMNS), set(_ORDER) ^ set(COLUMNS)

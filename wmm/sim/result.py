@@ -18,7 +18,6 @@ import csv
 import io
 import json
 import os
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +25,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from wmm._atomic import write_text_atomic
 from wmm.exceptions import WmmError
 
 TIMESERIES = "timeseries.csv"
@@ -72,6 +72,8 @@ COLUMN_UNITS: Mapping[str, str] = MappingProxyType(
         "position_error": "m",  # 3-D distance torch tip to reference point
         "damping": "m",  # damping of the arm's inverse (0 away from singularity)
         "saturated": "-",  # 1 when a rate limit bound at this sample
+        "d0_est": "m",  # d0 as the controller knows it: true, estimated, or 0 (compensation off)
+        "theta1_est": "rad",  # theta1 likewise
     }
 )
 COLUMNS: tuple[str, ...] = tuple(COLUMN_UNITS)
@@ -139,9 +141,9 @@ class SimulationResult:
         buffer.write(",".join(names) + "\n")
         for row in zip(*(self.columns[name].tolist() for name in names), strict=True):
             buffer.write(",".join(map(repr, row)) + "\n")
-        _write_atomic(folder / TIMESERIES, buffer.getvalue())
+        write_text_atomic(folder / TIMESERIES, buffer.getvalue())
         document = {"summary": dict(self.summary), "metadata": dict(self.metadata)}
-        _write_atomic(folder / SUMMARY, json.dumps(document, indent=2, sort_keys=False) + "\n")
+        write_text_atomic(folder / SUMMARY, json.dumps(document, indent=2, sort_keys=False) + "\n")
         return folder
 
     @classmethod
@@ -170,17 +172,3 @@ class SimulationResult:
         data = data.reshape(len(body), len(header))
         columns = {name: data[:, k] for k, name in enumerate(header)}
         return cls(columns, document.get("summary", {}), document.get("metadata", {}))
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", newline="") as stream:
-            stream.write(text)
-            stream.flush()
-            os.fsync(stream.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise

@@ -5,7 +5,11 @@ section 8): ``"straight"``, a straight seam with phi_r(0) = 30 deg, and ``"arc"`
 a circle of radius 150 mm turning towards the torch side (right), both at
 v_r = 0.1 m/s. The platform starts 15 deg off the seam's heading, the arm at
 theta2 = theta3 = theta4 = 30 deg, and the seam starts 5 mm ahead in world x and 5
-mm in world y of the torch, at its height.
+mm in world y of the torch, at its height. ``"terrain"`` is ``"straight"`` over a
+sinusoidal floor of 5 mm amplitude and 0.5 m period (:data:`TERRAIN_PRESET_SPEC`).
+On a floor (any preset given a ``terrain``) the torch is taken at the start's
+virtual joints, and, unless ``start_joints`` is given, theta4 is set to keep link 4
+level over the start's pitch (``theta4 = 30 deg - theta1(0)``).
 """
 
 from __future__ import annotations
@@ -20,9 +24,20 @@ from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths.arc import ArcSeam
 from wmm.paths.seam import Seam
 from wmm.paths.straight import StraightSeam
+from wmm.sensors.tilt import TiltSensor
+from wmm.terrain.profile import TerrainProfile
 
 Compensation = Literal["true", "estimated", "off"]
-PRESETS = ("arc", "straight")
+Estimator = Literal["chord", "integrating"]
+FloorBehind = Literal["flat", "known"]
+PRESETS = ("arc", "straight", "terrain")
+#: Default wavenumber of the trackers of the estimated d0 and theta1 over the travel
+#: [rad/m]: a 52 mm wavelength, 1.9 Hz at 0.1 m/s (MODEL.md section 4's floor is 12.6 rad/m).
+DEFAULT_TRACKING_WAVENUMBER = 120.0
+#: Default width of the centred mean through which the chord estimator reads its past [m].
+DEFAULT_CHORD_WINDOW = 0.02
+#: The ``terrain`` preset's floor: a sinusoid of 5 mm amplitude and 0.5 m period (of travel).
+TERRAIN_PRESET_SPEC = "sine:amplitude=0.005,period=0.5"
 
 
 @dataclass(frozen=True)
@@ -41,8 +56,23 @@ class Scenario:
             ``curvature(s)`` over the distance travelled s [m]; None for flat ground.
         caster_offset: axle to caster contact distance [m], for the two-contact pitch.
         pitch_model: ``"two_contact"`` or ``"point_slope"`` (MODEL.md section 4).
-        compensation: the terrain rates the controller is given: ``"true"`` (exact),
-            ``"estimated"`` (from a tilt sensor; not implemented yet) or ``"off"``.
+        compensation: the terrain rates the controller is given (see
+            :mod:`wmm.sim.terrain_feed`): ``"true"`` (the true floor's, at the speed
+            being commanded), ``"estimated"`` (a tilt sensor and an estimator) or
+            ``"off"`` (zero).
+        estimator: with ``"estimated"``: ``"chord"`` (inverts the two-contact
+            pitch; the default) or ``"integrating"`` (the thesis's 2.4).
+        floor_behind: what the chord estimator assumes of the floor under the
+            platform at the start, on [-c, 0]: ``"flat"`` (at the start height) or
+            ``"known"`` (the scenario's terrain, which must then be a TerrainProfile).
+        tilt_sensor: the pitch sensor of ``"estimated"``, read every control period
+            (copied and reset for each run); None for a default
+            :class:`~wmm.sensors.tilt.TiltSensor` sampling at the control period.
+        tracking_wavenumber: double pole of the trackers that turn the estimated
+            d0 and theta1 into their gradient over s [rad/m] (:mod:`wmm.terrain.tracker`).
+        chord_window: width of the centred mean through which the chord estimator
+            reads the height a chord back [m], in (0, c); None to interpolate (its
+            noise then grows as a random walk).
         saturate: clip wheel and arm rates to the description's velocity limits.
         gains: the Lyapunov gains (used when the simulator builds the controller).
         parameters: description parameters that differ from the defaults.
@@ -60,6 +90,11 @@ class Scenario:
     caster_offset: float = 0.20
     pitch_model: Literal["two_contact", "point_slope"] = "two_contact"
     compensation: Compensation = "true"
+    estimator: Estimator = "chord"
+    floor_behind: FloorBehind = "flat"
+    tilt_sensor: TiltSensor | None = None
+    tracking_wavenumber: float = DEFAULT_TRACKING_WAVENUMBER
+    chord_window: float | None = DEFAULT_CHORD_WINDOW
     saturate: bool = False
     gains: LyapunovGains = field(default_factory=LyapunovGains)
     parameters: Mapping[str, object] = field(default_factory=dict)
@@ -89,9 +124,25 @@ class Scenario:
             raise ParameterError("terrain", self.terrain, expected)
         if self.pitch_model not in ("two_contact", "point_slope"):
             raise ParameterError("pitch_model", self.pitch_model, "'two_contact' or 'point_slope'")
-        if self.compensation not in ("true", "off"):
-            expected = "'true' or 'off' ('estimated' needs the tilt-sensor estimator, not yet in wmm)"
-            raise ParameterError("compensation", self.compensation, expected)
+        if self.compensation not in ("true", "estimated", "off"):
+            raise ParameterError("compensation", self.compensation, "'true', 'estimated' or 'off'")
+        if self.estimator not in ("chord", "integrating"):
+            raise ParameterError("estimator", self.estimator, "'chord' or 'integrating'")
+        if self.floor_behind not in ("flat", "known"):
+            raise ParameterError("floor_behind", self.floor_behind, "'flat' or 'known'")
+        if self.floor_behind == "known" and not isinstance(self.terrain, TerrainProfile | None):
+            raise ParameterError("terrain", self.terrain, "a TerrainProfile when floor_behind='known'")
+        if self.tilt_sensor is not None and not isinstance(self.tilt_sensor, TiltSensor):
+            raise ParameterError("tilt_sensor", self.tilt_sensor, "a wmm.sensors TiltSensor or None")
+        object.__setattr__(
+            self, "tracking_wavenumber", check_positive("tracking_wavenumber", self.tracking_wavenumber)
+        )
+        if self.chord_window is not None:
+            window = check_positive("chord_window", self.chord_window)
+            if window >= self.caster_offset:
+                expected = f"a width below the caster offset {self.caster_offset} m"
+                raise ParameterError("chord_window", window, expected)
+            object.__setattr__(self, "chord_window", window)
         if not isinstance(self.gains, LyapunovGains):
             raise ParameterError("gains", self.gains, "a LyapunovGains")
         object.__setattr__(self, "saturate", bool(self.saturate))
@@ -130,10 +181,12 @@ def _as_any(value: object) -> Any:
 
 
 def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
-    """The thesis's chapter 4 scenarios (table 4-1): ``"straight"`` or ``"arc"``.
+    """The thesis's chapter 4 scenarios (table 4-1): ``"straight"`` or ``"arc"``, and ``"terrain"``.
 
     Args:
-        name: ``"straight"`` (phi_r(0) = 30 deg) or ``"arc"`` (radius 0.15 m, turning right).
+        name: ``"straight"`` (phi_r(0) = 30 deg), ``"arc"`` (radius 0.15 m, turning
+            right) or ``"terrain"`` (``"straight"`` over :data:`TERRAIN_PRESET_SPEC`,
+            unless ``terrain`` is given).
         robot: the :class:`~wmm.robot.model.RobotModel` whose torch sets the seam's
             start; loaded with ``changes["parameters"]`` (or the defaults) if None.
         **changes: Scenario fields to change (``duration=30.0``, ``saturate=True``, ...).
@@ -143,21 +196,38 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
     """
     from wmm.robot.model import load_robot
     from wmm.robot.state import RobotState
+    from wmm.sim.plant import Plant
+    from wmm.terrain.spec import parse_terrain_spec
 
     if name not in PRESETS:
         raise ParameterError("name", name, "one of " + ", ".join(PRESETS))
+    changes = dict(changes)
+    if name == "terrain" and changes.get("terrain") is None:
+        changes["terrain"] = parse_terrain_spec(TERRAIN_PRESET_SPEC)
     parameters = dict(_as_any(changes.get("parameters", {}) or {}))
     model = robot if robot is not None else load_robot(**parameters)
     seam_heading = math.radians(30.0)
     pose = (0.0, 0.0, seam_heading - math.radians(15.0))
-    joints: tuple[float, ...] = tuple(_as_any(changes.get("start_joints", (math.radians(30.0),) * 3)))
-    q = model.configuration(x=pose[0], y=pose[1], phi=pose[2],
+    d0, theta1 = 0.0, 0.0
+    if all(callable(getattr(changes.get("terrain"), m, None)) for m in ("height", "slope", "curvature")):
+        # the start's virtual joints, as simulate() sets them
+        floor = Plant(
+            model,
+            changes["terrain"],
+            caster_offset=float(_as_any(changes.get("caster_offset", 0.20))),
+            pitch_model=str(changes.get("pitch_model", "two_contact")),
+        )
+        d0, theta1 = floor.terrain_joints(0.0)
+    level = (math.radians(30.0), math.radians(30.0), math.radians(30.0) - theta1)
+    joints: tuple[float, ...] = tuple(_as_any(changes.get("start_joints", level)))
+    changes["start_joints"] = joints
+    q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1,
                             theta2=joints[0], theta3=joints[1], theta4=joints[2])
     torch = RobotState(model, q).torch_position
     start = torch + (0.005, 0.005, 0.0)
     speed = 0.1
     seam: Seam
-    if name == "straight":
+    if name in ("straight", "terrain"):
         seam = StraightSeam(start, seam_heading, speed)
     else:
         side = "right" if model.params["torch_side"] == "right" else "left"

@@ -34,6 +34,7 @@ from wmm.sim.recorder import Recorder, ReferenceTable
 from wmm.sim.result import SimulationResult
 from wmm.sim.scenario import Scenario
 from wmm.sim.summary import summarize
+from wmm.sim.terrain_feed import TerrainFeed
 
 logger = logging.getLogger(__name__)
 
@@ -135,7 +136,7 @@ class _Loop:
         self.grid_dt = scenario.control_period / self.stride
         self.refs = ReferenceTable(scenario.seam, self.grid_dt, self.n_control * self.stride)
         self.recorder = Recorder(state)
-        self.compensate = scenario.compensation != "off"
+        self.terrain_feed = TerrainFeed(scenario, plant)
         self.q = state.q.copy()
         self.s = 0.0
         self.steps_done = 0
@@ -154,9 +155,13 @@ class _Loop:
         state.update(q, check=False)
         if check:
             self._check_state(q, t)
-        rates = self.plant.terrain_rates(s, self._last_v) if self.compensate else (0.0, 0.0)
+        try:  # the estimator is updated at the control instants only (held in RK4 stages)
+            sample = check and j % self.stride == 0
+            rates, gradient = self.terrain_feed.observe(t, s, self._last_v, sample=sample)
+        except WmmError as error:
+            raise _Stop(f"the terrain estimator failed: {error}", t) from None
         try:
-            cmd = self.controller.step(Observation(t, state, self.refs[j], rates))
+            cmd = self.controller.step(Observation(t, state, self.refs[j], rates, gradient))
         except WmmError as error:
             raise _Stop(f"the controller failed: {error}", t) from None
         if not math.isfinite(cmd.v + cmd.w + float(cmd.arm_rates.sum()) + float(cmd.wheel_rates.sum())):
@@ -178,13 +183,16 @@ class _Loop:
         terrain = self.plant.terrain_rates(s, cmd.v)
         velocity = self.plant.velocity(q, s, cmd.v, cmd.w, cmd.arm_rates, cmd.wheel_rates)
         velocity[self.plant.tz], velocity[self.plant.tp] = terrain
-        self.recorder.record(j * self.grid_dt, self.state, self.refs[j], cmd, velocity)
+        self.recorder.record(
+            j * self.grid_dt, self.state, self.refs[j], cmd, velocity, self.terrain_feed.believed_joints
+        )
         self.time = j * self.grid_dt
 
     # -- the loops ------------------------------------------------------------------
 
     def run(self) -> None:
         self._last_v = 0.0
+        self.terrain_feed.reset()
         step = self._sampled_period if self.mode == "sampled" else self._continuous_period
         for k in range(self.n_control):
             step(k)
@@ -260,7 +268,27 @@ class _Loop:
             "pitch_model": scenario.pitch_model,
             "caster_offset": scenario.caster_offset,
             "compensation": scenario.compensation,
+            **(
+                {
+                    "estimator": scenario.estimator,
+                    "floor_behind": scenario.floor_behind,
+                    "tracking_wavenumber": scenario.tracking_wavenumber,
+                    "chord_window": scenario.chord_window,
+                    "tilt_sensor": _sensor_metadata(self.terrain_feed),
+                }
+                if scenario.compensation == "estimated"
+                else {}
+            ),
             "description_parameters": dict(self.state.robot.params.overrides()),
             "wmm_version": __version__,
         }
         return SimulationResult(columns, summary, metadata)
+
+
+def _sensor_metadata(feed: TerrainFeed) -> dict[str, object] | None:
+    """The tilt sensor's settings, for a result's metadata."""
+    sensor = feed.sensor
+    if sensor is None:
+        return None
+    names = ("noise_std", "bias", "bandwidth", "sample_period", "resolution", "seed")
+    return {name: getattr(sensor, name) for name in names}

@@ -7,7 +7,8 @@
   builds them from command-line strings;
 - :func:`terrain_joints`: the virtual joints d0, theta1 and their rates;
 - :class:`IntegratingEstimator` (2.4) and :class:`ChordEstimator`: the floor
-  recovered from a tilt sensor and odometry.
+  recovered from a tilt sensor and odometry; :class:`SlopeTracker`, the low-lag
+  slope of a sampled signal over the travel, for the feed-forward.
 """
 
 from wmm.terrain.estimator import (
@@ -29,6 +30,7 @@ from wmm.terrain.sine import SineProfile
 from wmm.terrain.spec import SPEC_KEYS, parse_terrain_spec
 from wmm.terrain.step import StepProfile
 from wmm.terrain.sum import SumProfile
+from wmm.terrain.tracker import SlopeTracker
 from wmm.terrain.virtual_joints import (
     DEFAULT_CASTER_OFFSET,
     PitchModel,
@@ -50,6 +52,7 @@ __all__ = [
     "RandomProfile",
     "SPEC_KEYS",
     "SineProfile",
+    "SlopeTracker",
     "StepProfile",
     "SumProfile",
     "TerrainEstimate",

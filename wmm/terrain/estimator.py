@@ -20,6 +20,14 @@ A constant bias b in the pitch makes both drift by ``-sin(b)`` (integrator) or
 ``-tan(b)`` (chord) metres per metre travelled. Both estimate the rates for the
 feed-forward by a first-order low-pass of the finite differences of their d0
 estimate and of the measured pitch, of bandwidth ``rate_bandwidth``.
+
+The chord estimator's noise grows as a random walk because each height is built
+on one a chord back. Given a ``window`` [m] it reads ``f(s - c)`` as the mean of
+the heights it kept within half a window of ``s - c`` (known on both sides, so the
+mean is centred: no lag, a gain ``sinc(k window / 2) <= 1`` on a floor of
+wavenumber k, 0.26 % for 0.02 m on a 0.5 m period, but compounded chord after
+chord): each chord then builds on an average of many samples and the noise stays
+bounded instead of growing as a random walk.
 """
 
 from __future__ import annotations
@@ -153,16 +161,19 @@ class ChordEstimator(TerrainEstimator):
         initial_height: float = 0.0,
         rate_bandwidth: float | None = DEFAULT_RATE_BANDWIDTH,
         n_behind: int = 64,
+        window: float | None = None,
     ) -> None:
         """Configure the estimator.
 
         Args:
             caster_offset: c, axle to caster contact [m], > 0.
-            behind: the floor under the platform at the start, on [-c, 0], if
-                known; default flat at ``initial_height``.
+            behind: the floor under the platform at the start, on [-c, 0] (and
+                half a window further back), if known; default flat at ``initial_height``.
             initial_height: d0 at the start [m] when ``behind`` is not given.
             rate_bandwidth: -3 dB frequency of the rate filters [Hz], or ``None``.
             n_behind: samples of ``behind`` over [-c, 0].
+            window: width [m], in (0, c), of the centred mean that reads
+                ``f(s - c)`` from the kept heights; None to interpolate them.
         """
         self.caster_offset = check_positive("caster_offset", caster_offset)
         if behind is not None and not isinstance(behind, TerrainProfile):
@@ -171,6 +182,9 @@ class ChordEstimator(TerrainEstimator):
             raise ParameterError("n_behind", n_behind, "an integer >= 2")
         self.behind = behind
         self.n_behind = n_behind
+        if window is not None and not 0.0 < window < self.caster_offset:
+            raise ParameterError("window", window, f"a width in (0, {self.caster_offset:g}) m or None")
+        self.window = window
         if behind is not None:
             initial_height = behind.height(0.0)
         super().__init__(initial_height=initial_height, rate_bandwidth=rate_bandwidth)
@@ -178,7 +192,8 @@ class ChordEstimator(TerrainEstimator):
     def reset(self) -> None:
         """Go back to the start, with the floor behind as assumed."""
         super().reset()
-        positions = np.linspace(-self.caster_offset, 0.0, self.n_behind)
+        half = 0.0 if self.window is None else 0.5 * self.window  # the mean reaches half a window further
+        positions = np.linspace(-self.caster_offset - half, 0.0, self.n_behind)
         if self.behind is None:
             heights = np.full_like(positions, self.initial_height)
         else:
@@ -194,11 +209,17 @@ class ChordEstimator(TerrainEstimator):
             )
         history = self._history
         target = s - self.caster_offset
-        while len(history) > 2 and history[1][0] <= target:
+        half = 0.0 if self.window is None else 0.5 * self.window
+        while len(history) > 2 and history[1][0] <= target - half:
             history.popleft()
-        (s_a, f_a), (s_b, f_b) = history[0], history[1]
-        weight = 0.0 if s_b == s_a else (target - s_a) / (s_b - s_a)
-        height = f_a + weight * (f_b - f_a) + self.caster_offset * math.tan(-tilt)
+        inside = [f for x, f in history if abs(x - target) <= half] if half else []
+        if inside:
+            behind = math.fsum(inside) / len(inside)
+        else:
+            (s_a, f_a), (s_b, f_b) = history[0], history[1]
+            weight = 0.0 if s_b == s_a else (target - s_a) / (s_b - s_a)
+            behind = f_a + weight * (f_b - f_a)
+        height = behind + self.caster_offset * math.tan(-tilt)
         if ds == 0.0:
             history[-1] = (s, height)
         else:
