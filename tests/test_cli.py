@@ -188,3 +188,36 @@ def test_simulation_error_writes_the_partial_record(tmp_path, monkeypatch, capsy
     assert "partial" in captured.out
     assert json.loads((tmp_path / "summary.json").read_text())["summary"]["duration"] == pytest.approx(0.3)
     assert len(list(tmp_path.glob("fig4-*.png"))) == 6
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["terrain", "--terrain", "bumpy:amplitude=0.005"],
+        ["terrain", "--terrain", "sine:amplitude=-0.005,period=0.5"],
+        ["terrain", "--terrain", "sine:period=0.5"],
+        ["terrain", "--compensation", "maybe"],
+        ["straight", "--set", "estimator=kalman"],
+        ["straight", "--set", "floor_behind=guessed"],
+    ],
+)
+def test_simulate_bad_terrain_input_is_one_line_exit_2(args, tmp_path, capsys):
+    assert main(["simulate", *args, "--out", str(tmp_path / "run")]) == 2
+    assert_one_line_error(capsys.readouterr().err, "simulate")
+    assert not (tmp_path / "run").exists()
+
+
+def test_simulate_terrain_with_estimated_compensation_records_the_estimate(tmp_path, capsys):
+    out = tmp_path / "run"
+    floor = "sine:amplitude=0.005,period=0.5"
+    args = ["simulate", "straight", "--duration", "0.5", "--terrain", floor, "--compensation", "estimated",
+            "--set", "floor_behind=known", "--no-html", "--out", str(out)]  # fmt: skip
+    assert main(args) == 0
+    with open(out / "timeseries.csv", newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    assert {"d0", "theta1", "d0_est", "theta1_est"} <= set(rows[0])
+    assert max(abs(float(row["d0"])) for row in rows) > 1e-3  # the floor was under it
+    assert abs(float(rows[-1]["d0_est"]) - float(rows[-1]["d0"])) < 1e-3
+    metadata = json.loads((out / "summary.json").read_text())["metadata"]
+    assert metadata["compensation"] == "estimated" and metadata["floor_behind"] == "known"
+    assert "sine" in metadata["terrain"].lower()

@@ -16,7 +16,13 @@ from wmm.exceptions import ParameterError, SimulationError
 DEFAULT_ROOT = Path("wmm-results")
 EXIT_SIMULATION_FAILED = 1
 _GAINS = ("k1", "k2", "k3", "k4", "k5")
-_WORDS = {"pitch_model": ("two_contact", "point_slope"), "compensation": ("true", "off")}
+_COMPENSATIONS = ("true", "estimated", "off")
+_WORDS = {
+    "pitch_model": ("two_contact", "point_slope"),
+    "compensation": _COMPENSATIONS,
+    "estimator": ("chord", "integrating"),
+    "floor_behind": ("flat", "known"),
+}
 _BOOLEANS = {
     "true": True,
     "yes": True,
@@ -61,7 +67,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Simulate a preset of the thesis's chapter 4; write timeseries.csv, summary.json "
         "and the six figures; print the summary.",
     )
-    parser.add_argument("scenario", metavar="SCENARIO", help="preset: straight or arc")
+    parser.add_argument("scenario", metavar="SCENARIO", help="preset: straight, arc or terrain")
     parser.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_ROOT}/SCENARIO)")
     parser.add_argument("--duration", metavar="S", help="simulated time [s] (default: the preset's, 60)")
     parser.add_argument("--control-period", metavar="S", help="controller period [s] (default: 0.01)")
@@ -70,13 +76,28 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         default="lyapunov",
         help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov)",
     )
+    parser.add_argument(
+        "--terrain",
+        metavar="SPEC",
+        help="floor, SI units, periods in metres of travel: e.g. sine:amplitude=0.005,period=0.5 "
+        "(default: flat; the terrain preset's is that sine)",
+    )
+    parser.add_argument(
+        "--compensation",
+        metavar="MODE",
+        help="terrain compensation: " + ", ".join(_COMPENSATIONS) + " (default: true)",
+    )
     parser.add_argument("--html", metavar="FILE", help="write the replay here (default: DIR/replay.html)")
     parser.add_argument("--no-html", action="store_true", help="write no replay (it needs meshcat)")
+    parser.add_argument("--experiment", action="store_true",
+                        help="emulate the thesis's experiment (4.2): sensors, servo loops, noise, backlash")
+    parser.add_argument("--dsp-period", metavar="S", help="the experiment's DSP period [s] (default: 0.01)")
     add_set_argument(parser)
     parser.set_defaults(handler=run)
     parser.epilog = (
         "--set also takes the gains k1..k5, saturate=true|false, integration_step [s], "
-        "pitch_model, compensation and max_joint_excursion [rad or deg]."
+        "pitch_model, compensation, estimator (chord|integrating), floor_behind (flat|known) "
+        "and max_joint_excursion [rad or deg]."
     )
 
 
@@ -96,6 +117,14 @@ def scenario_changes(args: argparse.Namespace) -> dict[str, object]:
         changes["duration"] = _positive("--duration", args.duration)
     if args.control_period is not None:
         changes["control_period"] = _positive("--control-period", args.control_period)
+    if getattr(args, "terrain", None) is not None:
+        from wmm.terrain.spec import parse_terrain_spec
+
+        changes["terrain"] = parse_terrain_spec(args.terrain)
+    if getattr(args, "compensation", None) is not None:
+        if args.compensation not in _COMPENSATIONS:
+            raise ParameterError("--compensation", args.compensation, "one of " + ", ".join(_COMPENSATIONS))
+        changes["compensation"] = args.compensation
     gains: dict[str, float] = {}
     description: list[str] = []
     for name, value in _split(args.assignments):
@@ -152,13 +181,25 @@ def run(args: argparse.Namespace) -> int:
     result: SimulationResult | None
     failure: SimulationError | None = None
     try:
-        result = simulate(scenario, make_controller(args.controller, scenario))
+        if getattr(args, "experiment", False):
+            from wmm.sim.experiment import run_experiment
+            from wmm.sim.experiment_settings import ExperimentSettings
+
+            dsp = ExperimentSettings(period=_positive("--dsp-period", args.dsp_period or "0.01"))
+            scenario = scenario.with_changes(control_period=dsp.period)
+            result = run_experiment(scenario, make_controller(args.controller, scenario), settings=dsp)
+        else:
+            result = simulate(scenario, make_controller(args.controller, scenario))
     except SimulationError as error:
         result, failure = (error.partial if isinstance(error.partial, SimulationResult) else None), error
     if result is not None and len(result) > 0:
         result.save(folder)
         if len(result) > 1:
             write_thesis_figures(result, folder, seam=seam)
+            if "e1_measured" in result.columns:
+                from wmm.plots.experiment_figures import write_experiment_figures
+
+                write_experiment_figures(result, folder)
         replay = _write_replay(result, folder, args, scenario)
         name = args.scenario + (" (stopped early: partial)" if failure else "")
         print(format_summary(result.summary, scenario=name))

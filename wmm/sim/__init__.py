@@ -2,7 +2,9 @@
 
 :func:`simulate` runs a :class:`Scenario` with a controller (the thesis's Lyapunov
 law by default) and returns a :class:`SimulationResult`; :func:`preset` gives the
-thesis's chapter 4 scenarios (``"straight"`` and ``"arc"``).
+thesis's chapter 4 scenarios (``"straight"`` and ``"arc"``) and ``"terrain"``
+(the straight seam over a 5 mm, 0.5 m sinusoidal floor); :mod:`wmm.sim.terrain_feed`
+says what the controller is told of the floor.
 """
 
 from wmm.sim.plant import Plant

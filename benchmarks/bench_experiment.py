@@ -1,0 +1,42 @@
+"""Benchmark: the emulated experiment (4.2) of the straight seam, 60 s at the DSP's 5 ms and 10 ms."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+from wmm.robot import load_robot
+from wmm.sim.experiment import run_experiment
+from wmm.sim.experiment_settings import ExperimentSettings
+from wmm.sim.scenario import preset
+
+DURATION = 60.0  # simulated time [s]
+REPETITIONS = 5
+BUDGET = 3.0  # [s] for 60 s at 5 ms
+
+
+def bench(robot, period: float, settings: ExperimentSettings) -> float:
+    scenario = preset("straight", robot=robot, duration=DURATION)
+    times = []
+    for _ in range(REPETITIONS):
+        start = time.perf_counter()
+        run_experiment(scenario, settings=settings, robot=robot)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> None:
+    robot = load_robot()
+    print(f"{'settings':34s} {'period [ms]':>11s} {'60 s run [s]':>13s} {'real-time factor':>17s}")
+    for period in (0.005, 0.01):
+        for label, settings in (
+            ("full (noise, loops, backlash)", ExperimentSettings(period=period)),
+            ("ideal (the simulator's loop)", ExperimentSettings.ideal(period=period)),
+        ):
+            run = bench(robot, period, settings)
+            print(f"{label:34s} {period * 1e3:11.0f} {run:13.3f} {DURATION / run:17.0f}")
+    print(f"(medians of {REPETITIONS} repetitions; budget {BUDGET:g} s for the full run at 5 ms)")
+
+
+if __name__ == "__main__":
+    main()
