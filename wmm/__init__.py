@@ -3,6 +3,8 @@
 The public API is re-exported here; see the README for a tour.
 """
 
+from wmm.control import Controller, LyapunovController, LyapunovGains
+from wmm.control.qp import QPController, QPSettings
 from wmm.description.parameters import Parameters
 from wmm.description.render import export_urdf, render_urdf
 from wmm.exceptions import (
@@ -19,8 +21,6 @@ from wmm.exceptions import (
     ValidationError,
     WmmError,
 )
-from wmm.control import Controller, LyapunovController, LyapunovGains
-from wmm.control.qp import QPController, QPSettings
 from wmm.robot import RobotModel, RobotState, load_robot
 from wmm.sim import Scenario, SimulationResult, preset, simulate
 

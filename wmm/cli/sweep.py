@@ -29,6 +29,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Runs a grid of starts (position offset x heading offset) and writes "
         f"{STEM}.csv (and {STEM}.parquet with pyarrow) and {STEM}.png; prints a summary.",
     )
+    _add_grid_arguments(study)
+    study.set_defaults(handler=run)
+    lever = studies.add_parser(
+        "lever",
+        help="the lever-arm-aware QP against the thesis's law over a grid of starts",
+        description="Runs both controllers on a grid of starts; writes lever_study.csv and "
+        "lever_study.png (the excursion ratio and the settling speed-up at every start).",
+    )
+    _add_grid_arguments(lever)
+    lever.set_defaults(handler=run_lever)
+    parser.set_defaults(handler=_need_study(parser))
+
+
+def _add_grid_arguments(study: argparse.ArgumentParser) -> None:
+    """The options of a grid of starts, shared by the studies."""
     study.add_argument(
         "--positions",
         default="0:0.02:21",
@@ -67,8 +82,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     study.add_argument("--batch", action="store_true", help="the closed-form batch path (fast; flat ground)")
     study.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_OUT})")
     study.add_argument("--no-progress", action="store_true", help="no progress bar")
-    study.set_defaults(handler=run)
-    parser.set_defaults(handler=_need_study(parser))
 
 
 def _need_study(parser: argparse.ArgumentParser):  # noqa: ANN202 - a handler
@@ -114,10 +127,10 @@ def _number(option: str, text: str, unit: str) -> float:
     return value
 
 
-def run(args: argparse.Namespace) -> int:
-    """Run ``wmm sweep convergence``."""
-    from wmm.sweep.studies import convergence_region
-
+def _grid_options(
+    args: argparse.Namespace,
+) -> tuple[np.ndarray, np.ndarray, dict[str, object], dict[str, object]]:
+    """Positions [m], headings [rad], fixed sweep values and engine options from the arguments."""
     positions = parse_range("--positions", args.positions, "m")
     headings = parse_range("--headings", args.headings, "rad")
     fixed: dict[str, object] = {"seam": args.seam, "duration": _number("--duration", args.duration, "s")}
@@ -129,20 +142,38 @@ def run(args: argparse.Namespace) -> int:
             workers = int(args.workers)
         except ValueError:
             raise ParameterError("--workers", args.workers, "an integer >= 1") from None
-    region = convergence_region(
-        positions,
-        headings,
-        fixed=fixed,  # type: ignore[arg-type]  # checked by the sweep
-        engine=args.engine,
-        workers=workers,
-        scheduler=args.scheduler,
-        batch=args.batch,
-        progress=False if args.no_progress else None,
-    )
+    options: dict[str, object] = {
+        "engine": args.engine,
+        "workers": workers,
+        "scheduler": args.scheduler,
+        "progress": False if args.no_progress else None,
+    }
+    return positions, headings, fixed, options
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``wmm sweep convergence``."""
+    from wmm.sweep.studies import convergence_region
+
+    positions, headings, fixed, options = _grid_options(args)
+    region = convergence_region(positions, headings, fixed=fixed, batch=args.batch, **options)  # type: ignore[arg-type]
     out = Path(args.out) if args.out else DEFAULT_OUT
     paths = region.table.write(out, stem=STEM)
     paths.append(region.write_figure(out / f"{STEM}.png"))
     print(region.describe())
     for path in paths:
+        print(f"wrote {path}")
+    return 0
+
+
+def run_lever(args: argparse.Namespace) -> int:
+    """Run ``wmm sweep lever``."""
+    from wmm.sweep.lever_study import lever_arm_study
+
+    positions, headings, fixed, options = _grid_options(args)
+    study = lever_arm_study(positions, headings, fixed=fixed, batch=args.batch, **options)  # type: ignore[arg-type]
+    out = Path(args.out) if args.out else DEFAULT_OUT.parent / "lever"
+    print(study.describe())
+    for path in study.write(out):
         print(f"wrote {path}")
     return 0

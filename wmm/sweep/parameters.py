@@ -24,7 +24,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from wmm.control.controller import Controller
-from wmm.control.lyapunov import LyapunovController, LyapunovGains
+from wmm.control.factory import CONTROLLERS, make_controller
+from wmm.control.lyapunov import LyapunovGains
 from wmm.exceptions import ParameterError, check_finite
 from wmm.paths.arc import ArcSeam
 from wmm.paths.seam import Seam
@@ -93,8 +94,9 @@ def _parameters(*items: SweepParameter) -> Mapping[str, SweepParameter]:
 PARAMETERS: Mapping[str, SweepParameter] = _parameters(
     SweepParameter("seam", "straight", "-", "the seam: a straight line or the 150 mm arc",
                    choices=("straight", "arc")),
-    SweepParameter("controller", "lyapunov", "-", "the thesis's law (2.21) or the QP controller",
-                   choices=("lyapunov", "qp")),
+    SweepParameter("controller", "lyapunov", "-",
+                   "the thesis's law (2.21), the QP controller, or its lever-arm-aware mode",
+                   choices=CONTROLLERS),
     SweepParameter("position_offset", 0.005 * math.sqrt(2.0), "m",
                    "distance from the torch tip to the seam's start at t = 0", minimum=0.0),
     SweepParameter("position_direction", math.radians(15.0), "rad",
@@ -195,8 +197,4 @@ def build_controller(values: Mapping[str, Value], scenario: Scenario) -> Control
 
     The QP controller is imported only when asked for.
     """
-    if values.get("controller", "lyapunov") == "qp":
-        from wmm.control.qp import QPController
-
-        return QPController(control_period=scenario.control_period)
-    return LyapunovController(scenario.gains, saturate=scenario.saturate)
+    return make_controller(str(values.get("controller", "lyapunov")), scenario)
