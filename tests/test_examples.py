@@ -12,6 +12,15 @@ from wmm.plots import FIGURES
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 CASES = {"straight_seam_lyapunov": "straight", "arc_seam_lyapunov": "arc"}
+# The other examples, each with what it must write into its folder.
+OTHERS = {
+    "terrain_compensation": ["true/timeseries.csv", "estimated/timeseries.csv", "off/timeseries.csv"],
+    "arc_controllers_compare": ["comparison.png", "lever/summary.json"],
+    "straight_viewer_html": ["replay.html"],
+    "floor_disturbance_torques": ["disturbance.csv", "disturbance.png"],
+    "straight_convergence_sweep": ["convergence.csv", "convergence.png"],
+    "straight_experiment_emulation": ["timeseries.csv", "summary.json"],
+}
 
 
 def load_example(name: str):
@@ -22,7 +31,7 @@ def load_example(name: str):
 
 
 def test_every_example_is_tested():
-    assert {path.stem for path in EXAMPLES.glob("*.py")} == set(CASES)
+    assert {path.stem for path in EXAMPLES.glob("*.py")} == set(CASES) | set(OTHERS)
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -39,3 +48,14 @@ def test_example_runs_headless(name, tmp_path, capsys, monkeypatch):
         assert (folder / f"{stem}.png").stat().st_size > 10_000
     out = capsys.readouterr().out
     assert "peak position error" in out and str(folder) in out
+
+
+@pytest.mark.parametrize("name", OTHERS)
+def test_other_examples_run_headless(name, tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    module = load_example(name)
+    assert module.__doc__ and len(module.__doc__.strip().splitlines()) == 1
+    folder = module.main(out_dir=tmp_path / "out", duration=2.0)
+    for relative in OTHERS[name]:
+        assert (folder / relative).stat().st_size > 0, relative
+    assert str(folder) in capsys.readouterr().out
