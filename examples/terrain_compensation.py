@@ -31,9 +31,8 @@ def main(out_dir: str | Path | None = None, duration: float = DURATION) -> Path:
         result.save(folder / mode)
         late = result["t"] >= min(2.0, result["t"][-1])  # past the start's transient
         e3 = np.abs(result["e3"][late])
-        print(
-            f"compensation {mode:9s}: peak |e3| {e3.max() * 1e3:6.3f} mm, RMS {np.sqrt(np.mean(e3**2)) * 1e3:6.3f} mm{note}"
-        )
+        peak, rms = e3.max() * 1e3, np.sqrt(np.mean(e3**2)) * 1e3
+        print(f"compensation {mode:9s}: peak |e3| {peak:6.3f} mm, RMS {rms:6.3f} mm{note}")
     print(f"wrote {folder}")
     return folder
 
