@@ -10,7 +10,7 @@ import pinocchio as pin
 import pytest
 
 import wmm.dynamics
-from tests.conftest import random_coordinates
+from conftest import random_coordinates
 from wmm.cli import main
 from wmm.dynamics import (
     DisturbanceStudy,
