@@ -59,14 +59,14 @@ def peaks(result, after: float = 0.0) -> tuple[float, float, float]:
 @pytest.fixture(scope="module")
 def runs(robot):
     """One run per compensation (20 s; 3 s without, before the arm runs out of joint range)."""
-    fine = TiltSensor(noise_std=math.radians(0.01))  # a high-end inclinometer
+    noisy = TiltSensor(noise_std=math.radians(0.05))  # a mid-range inclinometer
     settings = {
         "true": {"compensation": "true", "duration": 10.0},
         "off": {"compensation": "off", "duration": 3.0},
         "known": {"compensation": "estimated", "floor_behind": "known"},
         "flat": {"compensation": "estimated", "floor_behind": "flat"},
         "integrating": {"compensation": "estimated", "estimator": "integrating"},
-        "fine": {"compensation": "estimated", "floor_behind": "known", "tilt_sensor": fine},
+        "noisy": {"compensation": "estimated", "floor_behind": "known", "tilt_sensor": noisy},
     }
     return {
         name: simulate(on_seam(robot, **{"duration": 20.0, **changes}), robot=robot)
@@ -123,21 +123,22 @@ def test_gradient_times_own_speed_equals_the_rates(robot):
     np.testing.assert_allclose(with_gradient.arm_rates, with_rates.arm_rates, rtol=0, atol=1e-12)
 
 
-def test_estimated_with_a_fine_sensor_and_the_floor_behind_known(runs):
-    peak_e3, rms_e3, peak_3d = peaks(runs["fine"], SETTLED)
-    assert peak_e3 <= 0.5 * MM  # about 0.31 mm
-    assert peak_3d <= 0.5 * MM  # about 0.39 mm
-    result = runs["fine"]
+def test_estimated_with_the_default_sensor_and_the_floor_behind_known(runs):
+    peak_e3, rms_e3, peak_3d = peaks(runs["known"], SETTLED)
+    assert peak_e3 <= 0.5 * MM  # about 0.3 mm
+    assert peak_3d <= 0.5 * MM  # about 0.4 mm
+    result = runs["known"]
     assert np.abs(result["d0_est"] - result["d0"]).max() < 0.5 * MM  # about 0.3 mm
+    assert peak_e3 < peaks(runs["off"])[0] / 10
 
 
-def test_estimated_with_the_default_sensor(runs):
-    """The default inclinometer's 0.05 deg rms noise, 0.44 m ahead of the axle, sets a floor."""
-    peak_e3, rms_e3, _ = peaks(runs["known"], SETTLED)
+def test_a_noisier_sensor_sets_a_higher_floor(runs):
+    """0.05 deg rms of tilt noise, 0.44 m ahead of the axle, moves the torch by about 0.4 mm a sample."""
+    peak_e3, rms_e3, _ = peaks(runs["noisy"], SETTLED)
     assert rms_e3 <= 0.5 * MM  # about 0.27 mm
-    assert peak_e3 <= 1.5 * MM  # about 1.06 mm: not the 0.5 mm of the fine sensor
-    peak_off = peaks(runs["off"])[0]
-    assert peak_e3 < peak_off / 4
+    assert peak_e3 <= 1.5 * MM  # about 1.06 mm
+    assert peak_e3 > peaks(runs["known"], SETTLED)[0]
+    rms_e3 = peaks(runs["known"], SETTLED)[1]
     # the floor behind assumed flat, or the thesis's integrator: worse
     assert peaks(runs["flat"], SETTLED)[1] > 1.3 * rms_e3
     assert peaks(runs["integrating"], SETTLED)[1] > 2.5 * rms_e3

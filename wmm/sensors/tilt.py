@@ -10,10 +10,14 @@ The sensor model, in the order the signal goes through it:
    added at each sample (the datasheet's output noise, after the filter);
 4. quantisation to ``resolution`` [rad].
 
-The defaults are those of a mid-range MEMS inclinometer (e.g. Murata SCL3300 or
-a servo inclinometer on a CAN bus): 0.05 deg rms noise, 0.01 deg resolution,
-10 Hz bandwidth, 100 Hz output rate, no bias (a calibrated mounting). Measuring
-range and cross-axis sensitivity are not modelled.
+The defaults are those of a high-resolution MEMS inclinometer (the class of
+Murata's SCL3300, whose datasheet quotes noise densities of the order of
+0.001 deg/sqrt(Hz), a few thousandths of a degree rms in 10 Hz): 0.01 deg rms
+noise (room for the platform's vibration), 0.01 deg resolution, 10 Hz bandwidth,
+100 Hz output rate, no bias (a calibrated mounting). A mid-range sensor of
+0.05 deg rms leaves about 1 mm of torch height error on the 5 mm / 0.5 m floor
+instead of 0.3 mm (``tests/test_compensation.py``): the torch sits about 0.44 m
+ahead of the pitch axis. Measuring range and cross-axis sensitivity are not modelled.
 
 Randomness comes from ``numpy.random.default_rng(seed)``: two sensors with the
 same seed fed the same input give the same output bit for bit.
@@ -30,7 +34,7 @@ from wmm.exceptions import ParameterError, check_finite, check_nonnegative, chec
 
 FloatArray = NDArray[np.float64]
 
-DEFAULT_NOISE_STD = math.radians(0.05)  # [rad rms]
+DEFAULT_NOISE_STD = math.radians(0.01)  # [rad rms]
 DEFAULT_RESOLUTION = math.radians(0.01)  # [rad]
 DEFAULT_BANDWIDTH = 10.0  # [Hz]
 DEFAULT_SAMPLE_PERIOD = 0.01  # [s]
