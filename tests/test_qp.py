@@ -254,3 +254,14 @@ def test_observation_path_matches_the_builder(robot, straight):
     command = controller.step(Observation(0.0, state, straight.seam.reference(0.0)))
     assert command.wheel_rates == pytest.approx(state.wheel_rates(command.v, command.w))
     assert math.isnan(command.V)
+
+
+def test_acceleration_limits_bound_each_change(straight):
+    limit = 0.2  # [m/s^2 for v, rad/s^2 for w and the arm]
+    scenario = straight.with_changes(duration=3.0)
+    result = simulate(scenario, QPController(QPSettings(acceleration_limit=limit)))
+    step = limit * scenario.control_period
+    for name in ("v", "w", "theta2_rate", "theta3_rate", "theta4_rate"):
+        assert np.abs(np.diff(result[name])).max() <= step * (1 + 1e-9), name
+    free = simulate(scenario, QPController())
+    assert np.abs(np.diff(free["w"])).max() > step  # without the limit the command jumps
