@@ -63,3 +63,15 @@ def test_mode_is_the_plain_qp_with_a_heading_dependent_reach():
     assert settings.retract_heading == pytest.approx(math.radians(3.0))
     assert QPSettings().retract_heading is None
     assert QPSettings.lever_arm_aware(position_gain=7.0).position_gain == 7.0
+
+
+@pytest.mark.parametrize("seam", ["straight", "arc"])
+def test_the_gain_holds_over_the_thesis_range_of_starts(seam):
+    """A coarse grid of the thesis's range, 0 to 20 mm and 0 to 0.3 rad (README: the 11 x 11 study)."""
+    from wmm.sweep.lever_study import lever_arm_study
+
+    study = lever_arm_study(
+        [0.0, 0.01, 0.02], [0.0, 0.15, 0.3], fixed={"seam": seam, "duration": 60.0}, progress=False
+    )
+    assert study.holds().all(), study.describe()
+    assert np.nanmax(study.excursion_ratio) <= 0.25
