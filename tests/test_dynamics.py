@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
+from conftest import random_coordinates
 
 import wmm.dynamics
-from conftest import random_coordinates
 from wmm.cli import main
 from wmm.dynamics import (
     DisturbanceStudy,

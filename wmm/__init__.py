@@ -5,9 +5,11 @@ The public API is re-exported here; see the README for a tour.
 
 from wmm.control import Controller, LyapunovController, LyapunovGains
 from wmm.control.qp import QPController, QPSettings
+from wmm.description.compose import ArmMount
 from wmm.description.parameters import Parameters
 from wmm.description.render import export_urdf, render_urdf
 from wmm.exceptions import (
+    ArmNotSupported,
     ConfigurationError,
     DescriptionError,
     FrameNotFound,
@@ -27,6 +29,8 @@ from wmm.sim import Scenario, SimulationResult, preset, simulate
 __version__ = "0.1.0"
 
 __all__ = [
+    "ArmMount",
+    "ArmNotSupported",
     "ConfigurationError",
     "Controller",
     "DescriptionError",

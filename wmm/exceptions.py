@@ -96,6 +96,18 @@ class SingularConfiguration(WmmError):
         super().__init__(message)
 
 
+class ArmNotSupported(WmmError):
+    """An operation that needs the thesis's three-joint arm, asked of a robot with another arm.
+
+    Attributes:
+        arm: the name of the arm the robot carries.
+    """
+
+    def __init__(self, message: str, *, arm: str) -> None:
+        self.arm = arm
+        super().__init__(message)
+
+
 class UnreachablePose(WmmError):
     """A target the arm cannot reach from where it is mounted."""
 

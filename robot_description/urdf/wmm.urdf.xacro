@@ -53,8 +53,13 @@
   <xacro:arg name="link3_mass" default="${defaults['link3_mass']['value']}"/>
   <xacro:arg name="link4_mass" default="${defaults['link4_mass']['value']}"/>
   <xacro:arg name="torch_mass" default="${defaults['torch_mass']['value']}"/>
+  <!-- thesis: the three-joint arm of arm.xacro; none: the platform alone, for mounting
+       another arm (wmm.description.compose). Not a parameter of defaults.yaml. -->
+  <xacro:arg name="arm" default="thesis"/>
 
   <xacro:include filename="macros.xacro"/>
   <xacro:include filename="platform.xacro"/>
-  <xacro:include filename="arm.xacro"/>
+  <xacro:if value="${'$(arg arm)' == 'thesis'}">
+    <xacro:include filename="arm.xacro"/>
+  </xacro:if>
 </robot>

@@ -6,6 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
+from wmm.cli._arm import add_arm_arguments, arm_mount
 from wmm.control.factory import CONTROLLERS
 from wmm.exceptions import ParameterError
 
@@ -29,10 +30,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         help="comma-separated presets (default: %(default)s)",
     )
     parser.add_argument(
-        "--controllers", default=",".join(CONTROLLERS), help="comma-separated (default: %(default)s)"
+        "--controllers",
+        default=None,
+        help=f"comma-separated (default: {','.join(CONTROLLERS)}; without lyapunov with --arm)",
     )
     parser.add_argument("--duration", metavar="S", type=str, help="simulated time of each run [s]")
     parser.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_FOLDER})")
+    add_arm_arguments(parser)
     parser.set_defaults(handler=run)
 
 
@@ -51,13 +55,20 @@ def run(args: argparse.Namespace) -> int:
     for name in names:
         if name not in PRESETS:
             raise ParameterError("--scenarios", name, "presets among " + ", ".join(PRESETS))
-    controllers = [name.strip() for name in args.controllers.split(",") if name.strip()]
+    mount = arm_mount(args)
+    default = [name for name in CONTROLLERS if mount is None or name != "lyapunov"]
+    chosen = args.controllers if args.controllers is not None else ",".join(default)
+    controllers = [name.strip() for name in chosen.split(",") if name.strip()]
     for name in controllers:
         if name not in CONTROLLERS:
             raise ParameterError("--controllers", name, "among " + ", ".join(CONTROLLERS))
     if not names or not controllers:
         raise ParameterError("--scenarios/--controllers", "", "at least one of each")
-    changes = {} if args.duration is None else {"duration": check_positive("--duration", args.duration)}
+    changes: dict[str, object] = {}
+    if args.duration is not None:
+        changes["duration"] = check_positive("--duration", args.duration)
+    if mount is not None:
+        changes["arm"] = mount
     scenarios = [preset(name, **changes) for name in names]
     factories = {name: (lambda scenario, name=name: make_controller(name, scenario)) for name in controllers}
     rows, results = compare(scenarios, factories)

@@ -1,12 +1,16 @@
-"""``wmm export-urdf``: write the robot's URDF for given parameters."""
+"""``wmm export-urdf``: write the robot's URDF for given parameters, the thesis's arm or another."""
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
+from wmm._atomic import write_text_atomic
+from wmm.cli._arm import add_arm_arguments, arm_mount
 from wmm.description.parameters import Parameters
 from wmm.description.render import export_urdf, render_urdf
+from wmm.exceptions import DescriptionError
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -14,10 +18,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser = subparsers.add_parser(
         "export-urdf",
         help="write the robot's URDF (to stdout, or a file)",
-        description="Render robot_description/urdf/wmm.urdf.xacro to URDF with checked parameters.",
+        description="Render robot_description/urdf/wmm.urdf.xacro to URDF with checked parameters; "
+        "with --arm, the platform with that arm mounted on it (validated and loaded before it is written).",
     )
     parser.add_argument("-o", "--output", help="file to write (default: standard output)")
     add_set_argument(parser)
+    add_arm_arguments(parser)
     parser.set_defaults(handler=run)
 
 
@@ -36,6 +42,21 @@ def add_set_argument(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Render and write the URDF."""
     params = Parameters.from_assignments(args.assignments)
+    mount = arm_mount(args)
+    if mount is not None:
+        from wmm.robot.model import load_robot
+
+        text = load_robot(params, arm=mount).urdf  # validated, loaded and its start solved
+        if args.output:
+            target = Path(args.output)
+            try:
+                write_text_atomic(target, text)
+            except OSError as error:
+                raise DescriptionError(f"cannot write {target}: {error}", element=str(target)) from None
+            print(f"wrote {target}", file=sys.stderr)
+        else:
+            sys.stdout.write(text)
+        return 0
     if args.output:
         path = export_urdf(args.output, params)
         print(f"wrote {path}", file=sys.stderr)

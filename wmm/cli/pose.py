@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from typing import Any
 
 import numpy as np
 
@@ -54,7 +55,8 @@ def run(args: argparse.Namespace) -> int:
     from wmm.robot import RobotState, load_robot
 
     robot = load_robot(Parameters.from_assignments(args.assignments))
-    state = RobotState(robot, robot.configuration(**parse_coordinates(args.at)))
+    coordinates: dict[str, Any] = dict(parse_coordinates(args.at))
+    state = RobotState(robot, robot.configuration(**coordinates))
     placement = state.placement()
     rpy = np.degrees(pin.rpy.matrixToRpy(placement.rotation)) + 0.0  # + 0.0: no "-0.000"
     axis = np.round(placement.rotation[:, 2], 12) + 0.0

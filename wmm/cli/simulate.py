@@ -8,6 +8,7 @@ import sys
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
+from wmm.cli._arm import add_arm_arguments, arm_mount
 from wmm.cli.export_urdf import add_set_argument
 from wmm.control.factory import CONTROLLERS, make_controller
 from wmm.exceptions import ParameterError, SimulationError
@@ -73,8 +74,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--control-period", metavar="S", help="controller period [s] (default: 0.01)")
     parser.add_argument(
         "--controller",
-        default="lyapunov",
-        help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov)",
+        default=None,
+        help="controller: " + ", ".join(CONTROLLERS) + " (default: lyapunov; qp with --arm, since the "
+        "Lyapunov law needs the thesis's arm)",
     )
     parser.add_argument(
         "--terrain",
@@ -93,6 +95,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                         help="emulate the thesis's experiment (4.2): sensors, servo loops, noise, backlash")
     parser.add_argument("--dsp-period", metavar="S", help="the experiment's DSP period [s] (default: 0.01)")
     add_set_argument(parser)
+    add_arm_arguments(parser)
     parser.set_defaults(handler=run)
     parser.epilog = (
         "--set also takes the gains k1..k5, saturate=true|false, integration_step [s], "
@@ -110,9 +113,14 @@ def scenario_changes(args: argparse.Namespace) -> dict[str, object]:
     from wmm.control.lyapunov import LyapunovGains
     from wmm.description.parameters import Parameters, parameter_specs
 
+    if getattr(args, "controller", None) is None:
+        args.controller = "lyapunov" if getattr(args, "arm", None) is None else "qp"
     if args.controller not in CONTROLLERS:
         raise ParameterError("--controller", args.controller, "one of " + ", ".join(CONTROLLERS))
     changes: dict[str, object] = {}
+    mount = arm_mount(args)
+    if mount is not None:
+        changes["arm"] = mount
     if args.duration is not None:
         changes["duration"] = _positive("--duration", args.duration)
     if args.control_period is not None:

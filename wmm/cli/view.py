@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from wmm.cli._arm import add_arm_arguments, arm_mount
 from wmm.cli.export_urdf import add_set_argument
 from wmm.cli.pose import parse_coordinates
 from wmm.description.parameters import Parameters
@@ -49,6 +50,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.add_argument("--fps", type=float, default=30.0, help="animation frames per simulated second")
     parser.add_argument("--html", metavar="PATH", help="write a self-contained HTML file instead of serving")
     add_set_argument(parser)
+    add_arm_arguments(parser)
     parser.set_defaults(handler=run)
 
 
@@ -86,8 +88,15 @@ def _simulate(args: argparse.Namespace) -> Any:
         changes["duration"] = args.duration
     if args.assignments:
         changes["parameters"] = Parameters.from_assignments(args.assignments).overrides()
+    mount = arm_mount(args)
+    if mount is not None:
+        changes["arm"] = mount
     scenario = preset(args.scenario, **changes)
     try:
+        if mount is not None:
+            from wmm.control.factory import make_controller
+
+            return simulate(scenario, make_controller("qp", scenario))
         return simulate(scenario)
     except SimulationError as error:
         if error.partial is None:
@@ -120,7 +129,12 @@ def run(args: argparse.Namespace) -> int:
     if result is not None and not args.assignments:
         described = dict(result.metadata.get("description_parameters", {}) or {})
         params = params.replace(**described) if described else params
-    robot = load_robot(params)
+    mount = arm_mount(args)
+    if mount is None and result is not None and isinstance(result.metadata.get("arm"), dict):
+        from wmm.description.compose import ArmMount
+
+        mount = ArmMount.from_description(result.metadata["arm"])
+    robot = load_robot(params, arm=mount)
     if args.html is not None:
         if result is None:
             raise ParameterError("--html", args.html, "a result or a scenario to export")

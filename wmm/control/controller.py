@@ -61,7 +61,8 @@ class Command:
     Attributes:
         v: platform speed [m/s] (after saturation, if any).
         w: platform yaw rate [rad/s] (after saturation, if any).
-        arm_rates: joint2..joint4 rates [rad/s], shape (3,).
+        arm_rates: the arm's joint rates [rad/s], in the order of the robot's ``arm_joints``
+            (joint2..joint4, shape (3,), for the thesis's arm).
         wheel_rates: (left, right) wheel rates [rad/s], shape (2,), from (v, w) (2.1).
         e1: tracking error along the heading [m] (2.16).
         e2: tracking error to the left of the heading [m] (2.16).

@@ -30,7 +30,7 @@ import numpy as np
 
 from wmm.control.controller import Command, Controller, Observation
 from wmm.control.errors import lyapunov_function, wrap_angle
-from wmm.control.mapping import ActuatorMapping
+from wmm.control.mapping import ActuatorMapping, require_thesis_arm
 from wmm.exceptions import check_positive
 from wmm.robot.model import TORCH_TIP
 from wmm.robot.state import RobotState
@@ -100,7 +100,13 @@ class LyapunovController(Controller):
         }
 
     def reset(self, state: RobotState) -> None:
-        """Bind the mapping to ``state`` and read the rate limits from its description."""
+        """Bind the mapping to ``state`` and read the rate limits from its description.
+
+        Raises:
+            ArmNotSupported: the robot carries another arm than the thesis's: the law's
+                mapping (2.25) inverts that arm's 3x3 task Jacobian; use the QP controller.
+        """
+        require_thesis_arm(state.robot)
         params = state.robot.params
         self._mapping = ActuatorMapping(
             state,

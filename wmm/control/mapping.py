@@ -21,8 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from wmm.exceptions import ArmNotSupported
 from wmm.robot.damped import damped_pinv
-from wmm.robot.model import TORCH_TIP
+from wmm.robot.model import TORCH_TIP, RobotModel
 from wmm.robot.state import RobotState
 
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -53,6 +54,25 @@ class ActuatorRates:
     arm_saturated: bool
 
 
+def require_thesis_arm(robot: RobotModel, what: str = "the Lyapunov law (2.21)") -> None:
+    """Refuse a robot whose arm is not the thesis's planar three-link arm.
+
+    Raises:
+        ArmNotSupported: saying why (the law's mapping (2.25) inverts that arm's 3x3
+            task Jacobian) and what to use instead (``--controller qp``).
+    """
+    if robot.is_thesis_arm:
+        return
+    raise ArmNotSupported(
+        f"{what} needs the thesis's planar three-link arm of (2.5)-(2.13): its actuator mapping "
+        f"(2.25) inverts that arm's 3x3 task Jacobian (rows x, z, pitch; columns joint2..joint4), "
+        f"and this robot carries {robot.arm_name} with {len(robot.arm_joints)} joints "
+        f"({', '.join(robot.arm_joints)}): use the QP controller instead (--controller qp, or "
+        "make_controller('qp'))",
+        arm=robot.arm_name,
+    )
+
+
 class ActuatorMapping:
     """Maps (v, w) and a moving-frame torch task to wheel and arm rates (2.1, 2.25).
 
@@ -63,6 +83,10 @@ class ActuatorMapping:
         threshold: singular value of J_arm where damping starts [m], as in
             :func:`~wmm.robot.damped.damped_pinv`.
         max_damping: damping at the singularity [m].
+
+    Raises:
+        ArmNotSupported: the robot carries another arm than the thesis's (see
+            :func:`require_thesis_arm`).
     """
 
     def __init__(
@@ -74,6 +98,7 @@ class ActuatorMapping:
         threshold: float = 0.02,
         max_damping: float = 0.01,
     ) -> None:
+        require_thesis_arm(state.robot, "the actuator mapping (2.25)")
         self.state = state
         self.wheel_limit = wheel_limit
         self.joint_limit = joint_limit

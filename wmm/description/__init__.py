@@ -1,6 +1,19 @@
-"""The robot description: parameters, xacro rendering, URDF export and validation."""
+"""The robot description: parameters, xacro rendering, URDF export and validation, mounted arms."""
 
+from wmm.description.arms import KNOWN_ARMS, KnownArm
+from wmm.description.compose import ArmMount, ComposedArm, compose_urdf
 from wmm.description.parameters import Parameters, ParameterSpec, parameter_specs
 from wmm.description.render import export_urdf, render_urdf
 
-__all__ = ["ParameterSpec", "Parameters", "export_urdf", "parameter_specs", "render_urdf"]
+__all__ = [
+    "ArmMount",
+    "ComposedArm",
+    "KNOWN_ARMS",
+    "KnownArm",
+    "ParameterSpec",
+    "Parameters",
+    "compose_urdf",
+    "export_urdf",
+    "parameter_specs",
+    "render_urdf",
+]

@@ -16,6 +16,7 @@ import numpy as np
 from wmm.exceptions import ParameterError
 from wmm.plots._figure import MM, ResultLike, column, new_figure, parameter, save_png, style_axes, wrap_angle
 from wmm.plots.configuration import configuration_figure
+from wmm.sim.result import THESIS_ARM_COLUMNS, arm_columns
 
 #: The figures of each seam: (thesis number, file stem), in the thesis's order.
 FIGURES: dict[str, tuple[tuple[str, str], ...]] = {
@@ -31,6 +32,8 @@ FIGURES: dict[str, tuple[tuple[str, str], ...]] = {
 SETTLING_BAND = 0.5e-3
 _JOINTS = (2, 3, 4)
 _JOINT_COLOURS = ("tab:blue", "tab:orange", "tab:green")
+_ANGLES_TITLE = "Angles of the three arm joints"
+_RATES_TITLE = "Rates of the three arm joints"
 
 
 def errors_figure(result: ResultLike, *, title: str = "Tracking errors e1 to e4"):
@@ -99,9 +102,16 @@ def speeds_figure(result: ResultLike, *, title: str = "Speeds of the reference p
 
 
 def joint_angles_figure(result: ResultLike, *, title: str = "Angles of the three arm joints"):
-    """theta2, theta3, theta4 [deg]."""
+    """theta2, theta3, theta4 [deg]; another arm's joints (its ``q_<joint>`` columns) likewise."""
     t = column(result, "t")
     figure, ax = new_figure(size=(8.0, 4.5))
+    positions, _ = arm_columns(result.columns)
+    if positions != THESIS_ARM_COLUMNS[0]:
+        for name in positions:
+            ax.plot(t, np.degrees(column(result, name)), label=name[len("q_") :])
+        style_axes(ax, ylabel="joint angle [deg]")
+        figure.suptitle("Angles of the arm's joints" if title == _ANGLES_TITLE else title)
+        return figure
     for joint, colour in zip(_JOINTS, _JOINT_COLOURS, strict=True):
         ax.plot(
             t,
@@ -115,9 +125,21 @@ def joint_angles_figure(result: ResultLike, *, title: str = "Angles of the three
 
 
 def joint_rates_figure(result: ResultLike, *, title: str = "Rates of the three arm joints"):
-    """theta2..theta4 rates [rad/s]; the joint rate limit (dashed) when the rates come near it."""
+    """theta2..theta4 rates [rad/s]; the joint rate limit (dashed) when the rates come near it.
+
+    Another arm's rates (its ``qdot_<joint>`` columns) are drawn without the limit,
+    which its URDF sets joint by joint.
+    """
     t = column(result, "t")
     figure, ax = new_figure(size=(8.0, 4.5))
+    _, rates = arm_columns(result.columns)
+    if rates != THESIS_ARM_COLUMNS[1]:
+        for name in rates:
+            ax.plot(t, column(result, name), label=name[len("qdot_") :])
+        ax.axhline(0.0, color="0.5", linewidth=0.6)
+        style_axes(ax, ylabel="joint rate [rad/s]")
+        figure.suptitle("Rates of the arm's joints" if title == _RATES_TITLE else title)
+        return figure
     peak = 0.0
     for joint, colour in zip(_JOINTS, _JOINT_COLOURS, strict=True):
         rate = column(result, f"theta{joint}_rate")

@@ -20,7 +20,6 @@ import pinocchio as pin
 
 from wmm.robot.damped import damped_pinv
 from wmm.robot.model import (
-    ARM_JOINTS,
     TERRAIN_JOINTS,
     TORCH_TIP,
     WHEEL_JOINTS,
@@ -41,7 +40,7 @@ class RobotState:
     """
 
     def __init__(self, robot: RobotModel, q: np.ndarray | None = None) -> None:
-        """Create a state at ``q`` (the thesis's start posture if None)."""
+        """Create a state at ``q`` (the arm's start posture, the platform at the origin, if None)."""
         self.robot = robot
         self.model = robot.model
         self.data = robot.model.createData()
@@ -49,7 +48,7 @@ class RobotState:
         self._yaw_q = robot.q_index("base_yaw")
         self._x_q = robot.q_index("base_x")
         self._y_q = robot.q_index("base_y")
-        self.arm_v = robot.v_indices(ARM_JOINTS)
+        self.arm_v = robot.v_indices(robot.arm_joints)
         self.terrain_v = robot.v_indices(TERRAIN_JOINTS)
         self.wheel_v = robot.v_indices(WHEEL_JOINTS)
         self.base_v = robot.v_indices(("base_x", "base_y", "base_yaw"))
@@ -127,7 +126,8 @@ class RobotState:
         """The arm's task Jacobians in the moving frame: rows (x, z, pitch rate).
 
         Returns:
-            J_arm, shape (3, 3), columns joint2..joint4: the real joints' action with
+            J_arm, shape (3, n), columns the arm's joints (joint2..joint4 for the
+            thesis's arm, n = 3): the real joints' action with
             theta1 held (the thesis's 2.12 eliminates theta1 instead, and equals
             J_arm minus the outer product of the theta1 column's (x, z, 0) with
             (1, 1, 1)); and J_terrain, shape (3, 2), columns terrain_z and terrain_pitch.
@@ -155,19 +155,20 @@ class RobotState:
         w: float,
         *,
         terrain_rates: np.ndarray | tuple[float, float] = (0.0, 0.0),
-        arm_rates: np.ndarray | tuple[float, float, float] = (0.0, 0.0, 0.0),
+        arm_rates: np.ndarray | tuple[float, ...] | None = None,
     ) -> np.ndarray:
         """The generalised velocity (size nv) of platform inputs, terrain and arm rates.
 
         The base moves without slip (2.1): along its heading at v, turning at w,
-        its wheels rolling at :meth:`wheel_rates`.
+        its wheels rolling at :meth:`wheel_rates`. ``arm_rates`` [rad/s or m/s] are in
+        the order of the robot's ``arm_joints``; zero if None.
         """
         dq = np.zeros(self.robot.nv)
         c, s = self.q[self._yaw_q], self.q[self._yaw_q + 1]
         dq[self.base_v] = (v * c, v * s, w)
         dq[self.wheel_v] = self.wheel_rates(v, w)
         dq[self.terrain_v] = terrain_rates
-        dq[self.arm_v] = arm_rates
+        dq[self.arm_v] = 0.0 if arm_rates is None else arm_rates
         return dq
 
     def no_slip_residual(self, dq: np.ndarray) -> np.ndarray:
@@ -223,7 +224,8 @@ class RobotState:
             max_damping: damping at the singularity [m].
 
         Returns:
-            Rates of joint2..joint4 [rad/s], and the damping used (0 away from singularity).
+            Rates of the arm's joints [rad/s] (joint2..joint4 for the thesis's arm), and the
+            damping used (0 away from singularity).
         """
         j_arm, j_terrain = self.arm_task()
         inverse, damping = damped_pinv(j_arm, threshold=threshold, max_damping=max_damping)

@@ -17,8 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from wmm.control.controller import Command, Controller, Observation
+from wmm.robot.model import RobotModel
 from wmm.robot.state import RobotState
-from wmm.sim.result import SimulationResult
+from wmm.sim.result import SimulationResult, arm_columns
 from wmm.sim.scenario import Scenario
 from wmm.sim.simulator import simulate
 
@@ -82,14 +83,32 @@ class ComparisonRow:
     error: str | None = None
 
 
-def limit_violations(result: SimulationResult, params: Mapping[str, object]) -> int:
-    """Samples at which a wheel rate, an arm rate or an arm angle is beyond the description's limits."""
+def limit_violations(
+    result: SimulationResult, params: Mapping[str, object], *, robot: RobotModel | None = None
+) -> int:
+    """Samples at which a wheel rate, an arm rate or an arm angle is beyond the description's limits.
+
+    Args:
+        result: the run.
+        params: the description parameters (wheel and, for the thesis's arm, joint limits).
+        robot: the robot, for the limits of another arm than the thesis's (its URDF's
+            position and velocity limits); the thesis's arm if None.
+    """
     wheel = float(params["wheel_velocity_limit"])  # type: ignore[arg-type]
-    joint = float(params["joint_velocity_limit"])  # type: ignore[arg-type]
     tolerance = 1e-9
     bad = np.maximum(np.abs(result["wheel_left"]), np.abs(result["wheel_right"])) > wheel * (1 + tolerance)
+    if robot is not None and not robot.is_thesis_arm:
+        model = robot.model
+        positions, rates = arm_columns(result.columns)
+        for joint, position, rate in zip(robot.arm_joints, positions, rates, strict=True):
+            index, velocity = robot.q_index(joint), robot.v_index(joint)
+            low, high = float(model.lowerPositionLimit[index]), float(model.upperPositionLimit[index])
+            bad |= np.abs(result[rate]) > float(model.velocityLimit[velocity]) * (1 + tolerance)
+            bad |= (result[position] < low - tolerance) | (result[position] > high + tolerance)
+        return int(np.count_nonzero(bad))
+    joint_limit = float(params["joint_velocity_limit"])  # type: ignore[arg-type]
     for k in (2, 3, 4):
-        bad |= np.abs(result[f"theta{k}_rate"]) > joint * (1 + tolerance)
+        bad |= np.abs(result[f"theta{k}_rate"]) > joint_limit * (1 + tolerance)
         low, high = float(params[f"joint{k}_lower"]), float(params[f"joint{k}_upper"])  # type: ignore[arg-type]
         bad |= (result[f"theta{k}"] < low - tolerance) | (result[f"theta{k}"] > high + tolerance)
     return int(np.count_nonzero(bad))
@@ -114,7 +133,7 @@ def compare(
     rows: list[ComparisonRow] = []
     results: dict[tuple[str, str], SimulationResult] = {}
     for scenario in scenarios:
-        robot = load_robot(None, **dict(scenario.parameters))
+        robot = load_robot(None, arm=scenario.arm, **dict(scenario.parameters))
         for name, factory in controllers.items():
             timed = TimedController(factory(scenario))
             error: str | None = None
@@ -136,7 +155,7 @@ def compare(
                     settling_time=None if s["settling_time"] is None else float(s["settling_time"]),  # type: ignore[arg-type]
                     peak_wheel_rate=float(s["peak_wheel_rate"]),  # type: ignore[arg-type]
                     peak_joint_rate=float(s["peak_joint_rate"]),  # type: ignore[arg-type]
-                    violations=limit_violations(result, robot.params),
+                    violations=limit_violations(result, robot.params, robot=robot),
                     step_time=statistics.median(timed.durations) if timed.durations else math.nan,
                     error=error,
                 )

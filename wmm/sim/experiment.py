@@ -46,7 +46,7 @@ from wmm.actuators.backlash import Backlash
 from wmm.actuators.servo import Servo
 from wmm.control.controller import Command, Controller, Observation
 from wmm.control.lyapunov import LyapunovController
-from wmm.exceptions import ParameterError, SimulationError, UnreachablePose, WmmError
+from wmm.exceptions import ArmNotSupported, ParameterError, SimulationError, UnreachablePose, WmmError
 from wmm.robot.model import ARM_JOINTS, TORCH_TIP, RobotModel, load_robot
 from wmm.robot.state import RobotState
 from wmm.sensors.potentiometer import JOINT_SPAN, Potentiometer
@@ -100,7 +100,15 @@ def run_experiment(
             the joint limits, or (with ``scenario.saturate``) rate limits the supply cannot reach.
         UnreachablePose: a seam that starts out of the arm's reach.
         SimulationError: the run diverged or reached the seam's end (``partial`` holds the record).
+        ArmNotSupported: a scenario or robot with another arm than the thesis's (the
+            emulation models its three potentiometers and motors).
     """
+    if scenario.arm is not None or (robot is not None and not robot.is_thesis_arm):
+        raise ArmNotSupported(
+            "the experiment's emulation (4.2) models the thesis arm's three potentiometers and motors: "
+            "simulate another arm without --experiment",
+            arm=str(getattr(scenario.arm, "arm", None) or getattr(robot, "arm_name", "")),
+        )
     settings = settings if settings is not None else ExperimentSettings()
     scenario = scenario.with_changes(control_period=settings.period)
     robot = robot if robot is not None else load_robot(None, **scenario.parameters)

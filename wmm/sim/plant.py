@@ -47,7 +47,7 @@ class Plant:
         self.tz, self.tp = robot.v_index("terrain_z"), robot.v_index("terrain_pitch")
         self.tz_q, self.tp_q = robot.q_index("terrain_z"), robot.q_index("terrain_pitch")
         self.yaw_q = robot.q_index("base_yaw")
-        self.arm = [robot.v_index(n) for n in ("joint2", "joint3", "joint4")]
+        self.arm = [robot.v_index(n) for n in robot.arm_joints]
         self.wheels = [robot.v_index(n) for n in ("wheel_left", "wheel_right")]
         self._dq = np.zeros(robot.nv)
 
@@ -93,7 +93,7 @@ class Plant:
         s: float,
         v: float,
         w: float,
-        arm_rates: tuple[float, float, float],
+        arm_rates: tuple[float, ...],
         wheel_rates: tuple[float, float],
         h: float,
     ) -> tuple[np.ndarray, float]:
@@ -128,7 +128,7 @@ class Plant:
         s: float,
         v: float,
         w: float,
-        arm_rates: tuple[float, float, float],
+        arm_rates: tuple[float, ...],
         wheel_rates: tuple[float, float],
     ) -> np.ndarray:
         """The generalised velocity (size nv) at q: the unicycle (2.1), the floor's rates and the arm's."""

@@ -13,7 +13,7 @@ from wmm.paths.reference import SeamReference
 from wmm.paths.seam import Seam
 from wmm.robot.model import TORCH_TIP
 from wmm.robot.state import RobotState
-from wmm.sim.result import COLUMNS
+from wmm.sim.result import COLUMNS, arm_column_names
 
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 _SCALAR_FIELDS = ("time", "arc_length", "heading", "speed", "turn_rate", "turn_acceleration", "vertical_rate")
@@ -45,14 +45,27 @@ class ReferenceTable:
 
 
 class Recorder:
-    """Collects one row of :data:`~wmm.sim.result.COLUMNS` per sample."""
+    """Collects one row of :data:`~wmm.sim.result.COLUMNS` per sample.
+
+    With another arm than the thesis's, the arm's columns are ``q_<joint>`` and
+    ``qdot_<joint>`` (:func:`~wmm.sim.result.arm_column_names`), in place of
+    theta2..theta4 and their rates.
+    """
 
     def __init__(self, state: RobotState) -> None:
         robot = state.robot
         self.rows: list[tuple[float, ...]] = []
         self._tip = robot.frame_id(TORCH_TIP)
         self._q = [robot.q_index(n) for n in ("base_x", "base_y", "base_yaw", "terrain_z", "terrain_pitch")]
-        self._arm_q = [robot.q_index(n) for n in ("joint2", "joint3", "joint4")]
+        self._arm_q = [robot.q_index(n) for n in robot.arm_joints]
+        self._order: tuple[str, ...] = _ORDER
+        self._names: tuple[str, ...] = COLUMNS
+        if not robot.is_thesis_arm:
+            positions, rates = arm_column_names(robot.arm_joints, thesis=False)
+            start = _ORDER.index("theta2")
+            self._order = _ORDER[:start] + positions + rates + _ORDER[start + 6 :]
+            first = COLUMNS.index("theta2")
+            self._names = COLUMNS[:first] + positions + rates + COLUMNS[first + 6 :]
 
     def record(
         self,
@@ -89,7 +102,7 @@ class Recorder:
         row = (
             t, c * dx + s * dy, c * dy - s * dx, dz, wrap_angle(float(ref.heading) - phi), cmd.V,
             cmd.v, cmd.w, cmd.v_xm, cmd.v_zm, x_c, y_c, phi, q[iz], q[ip],
-            q[self._arm_q[0]], q[self._arm_q[1]], q[self._arm_q[2]], arm[0], arm[1], arm[2], left, right,
+            *(q[k] for k in self._arm_q), *arm, left, right,
             x_w, y_w, z_w, x_r, y_r, z_r, float(ref.speed), float(ref.turn_rate),
             c * px + s * py, c * py - s * px, float(np.linalg.norm(ref.velocity)),
             float(np.linalg.norm(torch_velocity)), math.sqrt(dx * dx + dy * dy + dz * dz),
@@ -100,9 +113,9 @@ class Recorder:
 
     def columns(self) -> dict[str, np.ndarray]:
         """The samples so far, column by column."""
-        data = np.array(self.rows, dtype=float).reshape(len(self.rows), len(_ORDER))
-        by_name = {name: data[:, k] for k, name in enumerate(_ORDER)}
-        return {name: by_name[name] for name in COLUMNS}
+        data = np.array(self.rows, dtype=float).reshape(len(self.rows), len(self._order))
+        by_name = {name: data[:, k] for k, name in enumerate(self._order)}
+        return {name: by_name[name] for name in self._names}
 
 
 _ORDER = (

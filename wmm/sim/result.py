@@ -77,6 +77,32 @@ COLUMN_UNITS: Mapping[str, str] = MappingProxyType(
     }
 )
 COLUMNS: tuple[str, ...] = tuple(COLUMN_UNITS)
+#: The thesis arm's columns: its joint angles [rad] and rates [rad/s].
+THESIS_ARM_COLUMNS = (("theta2", "theta3", "theta4"), ("theta2_rate", "theta3_rate", "theta4_rate"))
+
+
+def arm_column_names(arm_joints: tuple[str, ...], *, thesis: bool) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The columns of an arm's joints: (positions, rates).
+
+    theta2..theta4 and theta2_rate..theta4_rate for the thesis's arm; ``q_<joint>``
+    [rad or m] and ``qdot_<joint>`` [rad/s or m/s] for another arm.
+    """
+    if thesis:
+        return THESIS_ARM_COLUMNS
+    return tuple(f"q_{joint}" for joint in arm_joints), tuple(f"qdot_{joint}" for joint in arm_joints)
+
+
+def arm_columns(columns: Mapping[str, object]) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The arm's columns a record holds: (positions, rates), in the arm's joint order.
+
+    theta2..theta4 and their rates when the record has them (the thesis's arm), else
+    its ``q_<joint>`` and ``qdot_<joint>`` columns.
+    """
+    if all(name in columns for name in THESIS_ARM_COLUMNS[0] + THESIS_ARM_COLUMNS[1]):
+        return THESIS_ARM_COLUMNS
+    rates = tuple(name for name in columns if name.startswith("qdot_"))
+    positions = tuple("q_" + name[len("qdot_") :] for name in rates)
+    return tuple(name for name in positions if name in columns), rates
 
 
 class ResultFileError(WmmError):
@@ -89,7 +115,9 @@ class SimulationResult:
 
     Attributes:
         columns: name -> 1-D float array, all of the same length, read-only. Always
-            holds :data:`COLUMNS`; a controller may add more.
+            holds :data:`COLUMNS` (with another arm than the thesis's, its ``q_<joint>``
+            and ``qdot_<joint>`` in place of theta2..theta4 and their rates:
+            :func:`arm_columns`); a controller may add more.
         summary: the run's numbers (peaks, RMS, settling time, ...), JSON types only.
         metadata: scenario and controller names, gains, periods, parameters, version.
     """

@@ -10,6 +10,11 @@ sinusoidal floor of 5 mm amplitude and 0.5 m period (:data:`TERRAIN_PRESET_SPEC`
 On a floor (any preset given a ``terrain``) the torch is taken at the start's
 virtual joints, and, unless ``start_joints`` is given, theta4 is set to keep link 4
 level over the start's pitch (``theta4 = 30 deg - theta1(0)``).
+
+With another arm mounted (``arm="ur5"``, or an
+:class:`~wmm.description.compose.ArmMount`), the arm starts at the robot's start
+posture (:attr:`~wmm.robot.model.RobotModel.start_posture`: the torch beside the
+platform on the torch side, pointing down towards the wall), over any floor.
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from wmm.control.lyapunov import LyapunovGains
 from wmm.exceptions import ParameterError, check_finite, check_positive
@@ -26,6 +31,9 @@ from wmm.paths.seam import Seam
 from wmm.paths.straight import StraightSeam
 from wmm.sensors.tilt import TiltSensor
 from wmm.terrain.profile import TerrainProfile
+
+if TYPE_CHECKING:
+    from wmm.description.compose import ArmMount
 
 Compensation = Literal["true", "estimated", "off"]
 Estimator = Literal["chord", "integrating"]
@@ -48,7 +56,8 @@ class Scenario:
         name: a short name for the record.
         seam: the seam to weld.
         start_pose: platform (x_c [m], y_c [m], phi [rad]) at t = 0.
-        start_joints: (theta2, theta3, theta4) [rad] at t = 0.
+        start_joints: (theta2, theta3, theta4) [rad] at t = 0; with another arm, its
+            joints in the order of the robot's ``arm_joints``.
         duration: simulated time [s].
         control_period: time between controller calls, the zero-order hold [s].
         integration_step: plant step [s]; must divide the control period.
@@ -76,6 +85,8 @@ class Scenario:
         saturate: clip wheel and arm rates to the description's velocity limits.
         gains: the Lyapunov gains (used when the simulator builds the controller).
         parameters: description parameters that differ from the defaults.
+        arm: None for the thesis's arm, or the arm mounted instead (an
+            :class:`~wmm.description.compose.ArmMount`; a name or file is wrapped in one).
         max_joint_excursion: stop when an arm joint leaves its limits [rad] by more.
     """
 
@@ -99,14 +110,21 @@ class Scenario:
     gains: LyapunovGains = field(default_factory=LyapunovGains)
     parameters: Mapping[str, object] = field(default_factory=dict)
     max_joint_excursion: float = 0.0
+    arm: ArmMount | str | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
             raise ParameterError("name", self.name, "a non-empty string")
         if not isinstance(self.seam, Seam):
             raise ParameterError("seam", self.seam, "a wmm.paths Seam")
+        if self.arm is not None:
+            from wmm.description.compose import ArmMount
+
+            if not isinstance(self.arm, ArmMount):
+                object.__setattr__(self, "arm", ArmMount(str(self.arm)))
         for name in ("start_pose", "start_joints"):
-            values = _triple(name, getattr(self, name))
+            thesis = name == "start_pose" or self.arm is None
+            values = _triple(name, getattr(self, name)) if thesis else _numbers(name, getattr(self, name))
             checked = tuple(check_finite(f"{name}[{k}]", x) for k, x in enumerate(values))
             object.__setattr__(self, name, checked)
         for name in ("duration", "control_period", "integration_step", "caster_offset"):
@@ -176,6 +194,16 @@ def _triple(name: str, value: Any) -> tuple[float, float, float]:
     return items
 
 
+def _numbers(name: str, value: Any) -> tuple[Any, ...]:
+    try:
+        items = tuple(value)
+    except TypeError:
+        raise ParameterError(name, value, "one number per arm joint") from None
+    if not items:
+        raise ParameterError(name, value, "one number per arm joint")
+    return items
+
+
 def _as_any(value: object) -> Any:
     return value
 
@@ -188,8 +216,10 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
             right) or ``"terrain"`` (``"straight"`` over :data:`TERRAIN_PRESET_SPEC`,
             unless ``terrain`` is given).
         robot: the :class:`~wmm.robot.model.RobotModel` whose torch sets the seam's
-            start; loaded with ``changes["parameters"]`` (or the defaults) if None.
-        **changes: Scenario fields to change (``duration=30.0``, ``saturate=True``, ...).
+            start; loaded with ``changes["parameters"]`` (or the defaults) and
+            ``changes["arm"]`` if None.
+        **changes: Scenario fields to change (``duration=30.0``, ``saturate=True``,
+            ``arm="ur5"``, ...).
 
     Raises:
         ParameterError: an unknown preset name or a bad field.
@@ -205,7 +235,10 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
     if name == "terrain" and changes.get("terrain") is None:
         changes["terrain"] = parse_terrain_spec(TERRAIN_PRESET_SPEC)
     parameters = dict(_as_any(changes.get("parameters", {}) or {}))
-    model = robot if robot is not None else load_robot(**parameters)
+    if robot is not None and changes.get("arm") is None:
+        changes["arm"] = robot.arm
+    model = robot if robot is not None else load_robot(arm=_as_any(changes.get("arm")), **parameters)
+    changes["arm"] = model.arm
     seam_heading = math.radians(30.0)
     pose = (0.0, 0.0, seam_heading - math.radians(15.0))
     d0, theta1 = 0.0, 0.0
@@ -218,11 +251,16 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
             pitch_model=str(changes.get("pitch_model", "two_contact")),
         )
         d0, theta1 = floor.terrain_joints(0.0)
-    level = (math.radians(30.0), math.radians(30.0), math.radians(30.0) - theta1)
+    level: tuple[float, ...] = (math.radians(30.0), math.radians(30.0), math.radians(30.0) - theta1)
+    if not model.is_thesis_arm:
+        level = model.start_posture
     joints: tuple[float, ...] = tuple(_as_any(changes.get("start_joints", level)))
     changes["start_joints"] = joints
-    q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1,
-                            theta2=joints[0], theta3=joints[1], theta4=joints[2])
+    if model.is_thesis_arm:
+        q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1,
+                                theta2=joints[0], theta3=joints[1], theta4=joints[2])
+    else:
+        q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1, arm=joints)
     torch = RobotState(model, q).torch_position
     start = torch + (0.005, 0.005, 0.0)
     speed = 0.1

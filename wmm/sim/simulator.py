@@ -27,7 +27,7 @@ import pinocchio as pin
 from wmm.control.controller import Command, Controller, Observation
 from wmm.control.lyapunov import LyapunovController
 from wmm.exceptions import ParameterError, SimulationError, UnreachablePose, WmmError
-from wmm.robot.model import ARM_JOINTS, RobotModel, load_robot
+from wmm.robot.model import RobotModel, load_robot
 from wmm.robot.state import RobotState
 from wmm.sim.plant import Plant
 from wmm.sim.recorder import Recorder, ReferenceTable
@@ -74,7 +74,7 @@ def simulate(
     """
     if mode not in ("sampled", "continuous"):
         raise ParameterError("mode", mode, "'sampled' or 'continuous'")
-    robot = robot if robot is not None else load_robot(None, **scenario.parameters)
+    robot = robot if robot is not None else load_robot(None, arm=scenario.arm, **scenario.parameters)
     controller = controller if controller is not None else LyapunovController(
         scenario.gains, saturate=scenario.saturate
     )  # fmt: skip
@@ -83,10 +83,16 @@ def simulate(
     )
     x, y, phi = scenario.start_pose
     d0, theta1 = plant.terrain_joints(0.0)
-    theta2, theta3, theta4 = scenario.start_joints
-    q0 = robot.configuration(
-        x=x, y=y, phi=phi, d0=d0, theta1=theta1, theta2=theta2, theta3=theta3, theta4=theta4
-    )
+    if len(scenario.start_joints) != len(robot.arm_joints):
+        expected = f"{len(robot.arm_joints)} values, for {', '.join(robot.arm_joints)}"
+        raise ParameterError("start_joints", scenario.start_joints, expected)
+    if robot.is_thesis_arm:
+        theta2, theta3, theta4 = scenario.start_joints
+        q0 = robot.configuration(
+            x=x, y=y, phi=phi, d0=d0, theta1=theta1, theta2=theta2, theta3=theta3, theta4=theta4
+        )
+    else:
+        q0 = robot.configuration(x=x, y=y, phi=phi, d0=d0, theta1=theta1, arm=scenario.start_joints)
     state = RobotState(robot, q0)
     limits = _check_start(scenario, state)
     controller.reset(state)
@@ -106,15 +112,22 @@ def _check_start(scenario: Scenario, state: RobotState) -> list[tuple[int, str, 
     model = robot.model
     limits = []
     margin = scenario.max_joint_excursion
-    for name, value in zip(ARM_JOINTS, scenario.start_joints, strict=True):
+    for name, value in zip(robot.arm_joints, scenario.start_joints, strict=True):
         index = robot.q_index(name)
         lower, upper = float(model.lowerPositionLimit[index]), float(model.upperPositionLimit[index])
         if not lower <= value <= upper:
             expected = f"an angle in [{lower:.4g}, {upper:.4g}] rad"
             raise ParameterError(f"start_joints ({name})", value, expected)
         limits.append((index, name, lower - margin, upper + margin))
-    reach = float(robot.params["l2"]) + float(robot.params["l3"])
     gap = float(np.linalg.norm(scenario.seam.reference(0.0).position - state.torch_position))
+    if robot.reach is not None:
+        if gap > robot.reach:
+            raise UnreachablePose(
+                f"the seam starts {gap:.3f} m from the torch; the links of {robot.arm_name} reach "
+                f"at most {robot.reach:.3f} m"
+            )
+        return limits
+    reach = float(robot.params["l2"]) + float(robot.params["l3"])
     if gap > reach:
         raise UnreachablePose(
             f"the seam starts {gap:.3f} m from the torch; the arm's links (l2 + l3) reach {reach:.3f} m"
@@ -280,6 +293,7 @@ class _Loop:
                 else {}
             ),
             "description_parameters": dict(self.state.robot.params.overrides()),
+            **({} if self.state.robot.arm is None else {"arm": self.state.robot.arm.describe()}),
             "wmm_version": __version__,
         }
         return SimulationResult(columns, summary, metadata)

@@ -7,6 +7,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from wmm.sim.result import arm_columns
+
 #: Settling band on the 3-D position error [m].
 SETTLING_POSITION = 0.5e-3
 #: Settling band on the heading error |e4| [rad].
@@ -63,7 +65,7 @@ def summarize(columns: Mapping[str, np.ndarray], **extra: object) -> dict[str, o
     for name in ("e1", "e2", "e3", "e4", "position_error", "P_mx"):
         out[f"final_{name}"] = float(columns[name][-1])
     wheels = np.abs(np.concatenate((columns["wheel_left"], columns["wheel_right"])))
-    joints = np.abs(np.concatenate([columns[f"theta{k}_rate"] for k in (2, 3, 4)]))
+    joints = np.abs(np.concatenate([columns[name] for name in arm_columns(columns)[1]]))
     out["peak_wheel_rate"] = float(np.max(wheels))
     out["peak_joint_rate"] = float(np.max(joints))
     lyapunov = columns["V"]

@@ -24,7 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from wmm.exceptions import ParameterError, check_positive
-from wmm.sim.result import SimulationResult
+from wmm.sim.result import SimulationResult, arm_columns
 from wmm.viz import scene
 from wmm.viz._backend import import_meshcat
 from wmm.viz.viewer import ROOT, Viewer
@@ -32,6 +32,7 @@ from wmm.viz.viewer import ROOT, Viewer
 _FLOAT32 = 0x17  # msgpack ext code of a Float32Array in meshcat's viewer
 _CAMERA_HEIGHT = 0.3  # [m] above C: the camera aims at the arm, not the wheels
 _COORDINATES = ("x_c", "y_c", "phi", "d0", "theta1", "theta2", "theta3", "theta4")
+_PLATFORM = _COORDINATES[:5]  # the coordinates of any robot; the arm's columns follow its arm
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,7 +54,9 @@ class Replay:
             raise ParameterError("result", type(self.result).__name__, "a SimulationResult")
         if not 0.0 < float(self.opacity) <= 1.0:
             raise ParameterError("opacity", self.opacity, "a number in (0, 1]")
-        missing = [c for c in (*_COORDINATES, "t", "torch_x", "ref_x") if c not in self.result.columns]
+        columns = self.result.columns
+        arm = arm_columns(columns)[0] or _COORDINATES[5:]
+        missing = [c for c in (*_PLATFORM, *arm, "t", "torch_x", "ref_x") if c not in columns]
         if missing or len(self.result) < 1:
             raise ParameterError(
                 "result", f"columns missing: {missing}", "a result with samples of " + ", ".join(_COORDINATES)
@@ -78,12 +81,16 @@ def as_replays(results: SimulationResult | Replay | Sequence[SimulationResult | 
 def sample(result: SimulationResult, times: np.ndarray) -> dict[str, np.ndarray]:
     """The result's coordinates, torch and reference at ``times`` [s], linearly interpolated.
 
+    The arm's joints are its columns (:func:`~wmm.sim.result.arm_columns`): theta2..theta4
+    for the thesis's arm, ``q_<joint>`` for another.
+
     Angles are unwrapped before interpolation; the wheel angles [rad] are integrated
     from the recorded wheel rates (zero if absent).
     """
     t = result.t
     out: dict[str, np.ndarray] = {}
-    for name in (*_COORDINATES, "torch_x", "torch_y", "torch_z", "ref_x", "ref_y", "ref_z"):
+    arm = arm_columns(result.columns)[0]
+    for name in (*_PLATFORM, *arm, "torch_x", "torch_y", "torch_z", "ref_x", "ref_y", "ref_z"):
         values = np.unwrap(result[name]) if name == "phi" else result[name]
         out[name] = np.interp(times, t, values)
     for wheel in ("wheel_left", "wheel_right"):
@@ -183,12 +190,12 @@ def show_replays(
         paths = viewer.geometry_paths(replay.name)
         positions = np.empty((len(visual_model.geometryObjects), len(frames), 3))
         quaternions = np.empty((len(visual_model.geometryObjects), len(frames), 4))
+        arm = arm_columns(replay.result.columns)[0]
         for k in range(len(frames)):
             q = viewer.robot.configuration(
                 x=samples["x_c"][k], y=samples["y_c"][k], phi=samples["phi"][k], d0=samples["d0"][k],
-                theta1=samples["theta1"][k], theta2=samples["theta2"][k], theta3=samples["theta3"][k],
-                theta4=samples["theta4"][k], wheel_left=samples["wheel_left"][k],
-                wheel_right=samples["wheel_right"][k],
+                theta1=samples["theta1"][k], arm=[samples[name][k] for name in arm],
+                wheel_left=samples["wheel_left"][k], wheel_right=samples["wheel_right"][k],
             )  # fmt: skip
             if k == 0:
                 viewer.display(q, replay.name)

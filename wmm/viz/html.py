@@ -93,7 +93,8 @@ def export_html(
         results: a :class:`~wmm.sim.result.SimulationResult`, several, or
             :class:`~wmm.viz.animation.Replay` objects (overlaid, each under its name).
         path: the file to write; its folder must exist.
-        robot: the robot drawn; loaded from the first result's description parameters if None.
+        robot: the robot drawn; loaded from the first result's description parameters
+            (and mounted arm) if None.
         title: the page's title; the first result's scenario name if None.
         **options: passed to :func:`~wmm.viz.animation.show_replays` (``fps``,
             ``terrain``, ``follow``, ``play``, ``trace_step``, ``error_scale``).
@@ -108,7 +109,11 @@ def export_html(
     replays = as_replays(results)
     metadata = replays[0].result.metadata
     if robot is None:
-        robot = load_robot(**dict(metadata.get("description_parameters", {}) or {}))  # type: ignore[call-overload]
+        from wmm.description.compose import ArmMount
+
+        described = metadata.get("arm")
+        arm = ArmMount.from_description(described) if isinstance(described, dict) else None
+        robot = load_robot(arm=arm, **dict(metadata.get("description_parameters", {}) or {}))  # type: ignore[call-overload]
     viewer = Viewer(robot)
     show_replays(viewer, replays, **options)
     text = viewer.html(title=title or f"wmm: {metadata.get('scenario', replays[0].name)}")

@@ -17,7 +17,7 @@ that the point of interest is there.
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -122,7 +122,7 @@ class Viewer:
         """
         if name not in self._visualizers:
             self.add_robot(name)
-        q = self.robot.configuration(**coordinates)
+        q = self.robot.configuration(**cast("dict[str, Any]", coordinates))
         self.display(q, name)
         return q
 

@@ -1,7 +1,8 @@
 """Build the resolved-rate QP of one control step from the robot state and the seam.
 
 Variables ``u = (v, w, qdot_2, qdot_3, qdot_4)``: the platform's inputs with the
-nonholonomic base built in (2.1), and the arm's rates. With J the torch tip's
+nonholonomic base built in (2.1), and the arm's rates (one per joint of the robot's
+``arm_joints``, whatever arm it carries: :attr:`QPBuilder.variables`). With J the torch tip's
 Pinocchio Jacobian (world-aligned) and S the map from u to the generalised
 velocity, the tip's twist is ``J S u + J_terrain zeta``, zeta the terrain's
 (d0dot, theta1dot), fed forward.
@@ -18,6 +19,15 @@ Tasks, each a weighted least-squares residual on a desired velocity:
   abeam the axle there, MODEL.md section 5);
 - regularisation towards the feed-forward (the platform riding along at a
   fixed posture).
+
+With another arm than the thesis's (which cannot move the torch sideways or turn it
+about the vertical without the platform), two more rows pin the platform to the
+torch, or the arm would absorb the heading error and let the platform drift:
+
+- lateral (1 row, weighted as the reach): ``Pdot_my = k_l (P_my* - P_my)``, P_my* the
+  start's;
+- platform heading (1 row, weighted as the heading): ``w = w_r + k_o sin e4 + k_lat v_r
+  (e2 + P_my - P_my*)``, the thesis's turn law (2.21) on the platform's lateral error.
 
 Constraints: wheel rates (from the description's limits), arm rates, and arm
 positions turned into rate bounds over one control period; optionally
@@ -40,6 +50,7 @@ from wmm.robot.model import ARM_JOINTS, TORCH_TIP
 from wmm.robot.state import RobotState
 
 _NO_DRIFT = [0.0] * 6
+#: The variables with the thesis's arm; :attr:`QPBuilder.variables` for any arm.
 VARIABLES = ("v", "w") + tuple(f"{joint}_rate" for joint in ARM_JOINTS)
 _WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
@@ -64,7 +75,12 @@ class QPBuilder:
         self._yaw_q = robot.q_index("base_yaw")
         self._x_q, self._y_q = robot.q_index("base_x"), robot.q_index("base_y")
         self._arm_v = state.arm_v
-        self._arm_q = np.array([robot.q_index(j) for j in ARM_JOINTS])
+        self._arm_q = np.array([robot.q_index(j) for j in robot.arm_joints])
+        n_arm = len(robot.arm_joints)
+        n = 2 + n_arm  # the number of variables
+        self.variables = (
+            VARIABLES if robot.is_thesis_arm else ("v", "w") + tuple(f"{j}_rate" for j in robot.arm_joints)
+        )
         self._terrain_v = state.terrain_v
         params = robot.params
         self._r, self._b = float(params["r"]), float(params["b"])
@@ -73,7 +89,7 @@ class QPBuilder:
         lower, upper = model.lowerPositionLimit[self._arm_q], model.upperPositionLimit[self._arm_q]
         margin = settings.limit_margin * (upper - lower)
         self._q_lower, self._q_upper = lower + margin, upper - margin
-        rate = model.velocityLimit[self._arm_v] if settings.joint_limits else np.full(3, math.inf)
+        rate = model.velocityLimit[self._arm_v] if settings.joint_limits else np.full(n_arm, math.inf)
         self._rate_limit = np.where(rate > 0.0, rate, math.inf)
         v_max = self._r * self._wheel_limit
         self._platform_limits = (v_max, v_max / self._b)
@@ -97,9 +113,11 @@ class QPBuilder:
         level = RobotState(robot)
         self._rotation_home = level.yaw_matrix().T @ level.placement(TORCH_TIP).rotation
         self._reach_home = float(level.torch_in_moving_frame()[0])
+        self._lateral_home = float(level.torch_in_moving_frame()[1])
+        self._mounted = not robot.is_thesis_arm
         self._previous: np.ndarray | None = None
         # Work arrays, reused every step.
-        self._selection = np.zeros((robot.nv, 5))
+        self._selection = np.zeros((robot.nv, n))
         self._selection[self._yaw, 1] = 1.0
         for column, index in enumerate(self._arm_v, start=2):
             self._selection[index, column] = 1.0
@@ -109,15 +127,22 @@ class QPBuilder:
         self._w_heading = math.sqrt(settings.heading_weight)
         self._w_reach = math.sqrt(settings.lever_weight)
         self._w_reg = math.sqrt(settings.regularisation)
-        # rows @ J: the weighted twist (6 rows), then the reach row (c, s set per step).
+        # rows @ J: the weighted twist (6 rows), then the reach row (c, s set per step), and
+        # for another arm the lateral row; then for it the platform heading row (on w alone).
         weights = [self._w_position] * 3 + [self._w_level] * 2 + [self._w_heading]
-        self._rows = np.zeros((7, 6))
+        self._task_rows = 8 if self._mounted else 7
+        tasks = self._task_rows + (1 if self._mounted else 0)
+        self._rows = np.zeros((self._task_rows, 6))
         self._rows[:6] = np.diag(weights)
-        self._augmented = np.zeros((12, 6))  # [A | -d]: 7 task rows, 5 regularisation rows
-        self._augmented[7:, :5] = self._w_reg * np.eye(5)
-        self._G = np.hstack((self._wheel_rows, np.zeros((4, 3))))
+        self._n = n
+        self._augmented = np.zeros((tasks + n, n + 1))  # [A | -d]: task rows, n regularisation rows
+        self._augmented[tasks:, :n] = self._w_reg * np.eye(n)
+        if self._mounted:
+            self._augmented[8, 1] = self._w_heading
+        self._G = np.hstack((self._wheel_rows, np.zeros((4, n_arm))))
         self._h = np.full(4, self._wheel_limit if math.isfinite(self._wheel_limit) else 1e30)
         self._h.flags.writeable = False  # daqp reads G itself, and needs it writeable
+        self._zero_arm = (0.0,) * n_arm  # the regularisation's targets of the arm rates
         self.errors: tuple[float, float, float, float, float, float] = (math.nan,) * 6
 
     @property
@@ -207,15 +232,20 @@ class QPBuilder:
         selection[self._bx, 0], selection[self._by, 0] = c, s
         rows[6, 0], rows[6, 1] = self._w_reach * c, self._w_reach * s
         augmented = self._augmented
-        augmented[:7, :5] = (rows @ jacobian) @ selection
+        n = self._n
+        if self._mounted:
+            rows[7, 0], rows[7, 1] = -self._w_reach * s, self._w_reach * c
+        augmented[: self._task_rows, :n] = (rows @ jacobian) @ selection
         augmented[6, 0] = augmented[6, 1] = 0.0
+        if self._mounted:
+            augmented[7, 0] = augmented[7, 1] = 0.0
         kp, ko = cfg.position_gain, cfg.orientation_gain
         w_p, w_l, w_h, w_r, w_e = self._w_position, self._w_level, self._w_heading, self._w_reach, self._w_reg
         curvature = turn / speed if speed > 0.0 else 0.0
         # Guidance for the heading (the thesis's w of 2.21): turn towards the seam in
         # proportion to the lateral error, since near P_mx = 0 turning does not move
         # the torch sideways now, only later, which an instantaneous QP cannot see.
-        augmented[:, 5] = (
+        tasks = [
             -w_p * (vx_r + kp * dx - drift[0]),
             -w_p * (vy_r + kp * dy - drift[1]),
             -w_p * (vz_r + kp * dz - drift[2]),
@@ -224,17 +254,22 @@ class QPBuilder:
             -w_h * (turn + ko * oz + cfg.lateral_gain * speed * e2 - drift[5]),
             -w_r
             * (cfg.lever_gain * (self.reach_target(curvature, e4) - reach) - c * drift[0] - s * drift[1]),
+        ]
+        if self._mounted:
+            offset = lateral - self._lateral_home
+            tasks.append(-w_r * (-cfg.lever_gain * offset + s * drift[0] - c * drift[1]))
+            tasks.append(-w_h * (turn + ko * math.sin(e4) + cfg.lateral_gain * speed * (e2 + offset)))
+        augmented[:, n] = (
+            *tasks,
             # towards the feed-forward: riding along at a fixed posture (2.15)
             -w_e * (speed + turn * lateral),
             -w_e * turn,
-            0.0,
-            0.0,
-            0.0,
+            *self._zero_arm,
         )
-        a_t = augmented[:, :5].T
-        hessian, gradient = a_t @ augmented[:, :5], a_t @ augmented[:, 5]
+        a_t = augmented[:, :n].T
+        hessian, gradient = a_t @ augmented[:, :n], a_t @ augmented[:, n]
         lower, upper = self._bounds(q)
-        return QPProblem(hessian, gradient, self._G, self._h, lower, upper, VARIABLES)
+        return QPProblem(hessian, gradient, self._G, self._h, lower, upper, self.variables)
 
     def _bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Bounds of u: platform speeds from the wheel limit, arm rates from rate and position limits.

@@ -63,7 +63,9 @@ class QPController(Controller):
         left, right = builder.wheel_rates(v, w)
         limit = builder.wheel_limit * (1.0 - 1e-9)
         lower, upper = problem.lb.tolist(), problem.ub.tolist()
-        arm_bound = any(arm[k] <= lower[2 + k] + 1e-12 or arm[k] >= upper[2 + k] - 1e-12 for k in range(3))
+        arm_bound = any(
+            arm[k] <= lower[2 + k] + 1e-12 or arm[k] >= upper[2 + k] - 1e-12 for k in range(len(arm))
+        )
         return Command(
             v=v,
             w=w,
