@@ -34,6 +34,7 @@ pytest.importorskip("example_robot_data")
 # A mount off the default, turned and raised, and a tilted torch: every part of the chain shows.
 TILTED = ArmMount("ur5", xyz=(0.05, -0.02, 0.1), rpy=(0.1, -0.2, 0.3), torch_tilt=0.3)
 
+
 def _inertial(mass: float, x: float = 0.0) -> str:
     moments = 'ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"'
     return f'<inertial><origin xyz="{x} 0 0"/><mass value="{mass}"/><inertia {moments}/></inertial>'

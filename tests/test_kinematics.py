@@ -41,7 +41,13 @@ ARM_KEYS = ("d0", "theta1", "theta2", "theta3", "theta4")
 JOINT_OF = dict(zip(ARM_KEYS, ("terrain_z", "terrain_pitch", "joint2", "joint3", "joint4"), strict=True))
 # every length changed, the torch on the left, another tilt
 CUSTOM: dict[str, Any] = {
-    "l1": 0.31, "l2": 0.22, "l3": 0.27, "l4": 0.13, "l5": 0.19, "torch_side": "left", "torch_tilt": 0.5
+    "l1": 0.31,
+    "l2": 0.22,
+    "l3": 0.27,
+    "l4": 0.13,
+    "l5": 0.19,
+    "torch_side": "left",
+    "torch_tilt": 0.5,
 }
 
 
@@ -350,6 +356,7 @@ def test_vectorised_equals_scalar_loop() -> None:
     keys = ("x", "y", "phi", "d0", "t1", "t2", "t3", "t4", "v", "w", "dt")
     a = {k: rng.uniform(0.2, 1.2, shape) for k in keys}
     point = rng.normal(size=shape + (3,))
+
     def pick(i: Any, *names: str) -> list[np.ndarray]:
         return [a[name][i] for name in names]
 

@@ -46,9 +46,7 @@ SEAMS: dict[str, Callable[[], Seam]] = {
     "spline": lambda: SplineSeam(_wavy_points(), SPEED),
     "spline-natural": lambda: SplineSeam(_wavy_points(), SPEED, end_condition="natural"),
     "spline-closed": lambda: SplineSeam(_ellipse_points(), SPEED, closed=True),
-    "spline-3-points": lambda: SplineSeam(
-        [[0.0, 0.0, 0.0], [0.3, 0.1, 0.01], [0.5, 0.4, 0.0]], SPEED
-    ),
+    "spline-3-points": lambda: SplineSeam([[0.0, 0.0, 0.0], [0.3, 0.1, 0.01], [0.5, 0.4, 0.0]], SPEED),
     "corner": lambda: corner_seam([0.0, 0.0, 0.1], 0.2, [0.5, 0.4, 0.3], 0.02, SPEED),
     "polyline-3d": lambda: PolylineSeam(
         [[0.0, 0.0, 0.0], [0.5, 0.0, 0.1], [0.6, 0.5, 0.1], [0.2, 0.8, 0.0]],
@@ -270,9 +268,7 @@ def test_spline_of_collinear_points_is_the_line() -> None:
     points = np.array([[0.0, 0.0, 0.0], [0.1, 0.2, 0.02], [0.4, 0.8, 0.08], [0.5, 1.0, 0.1]])
     seam = SplineSeam(points, SPEED)
     assert seam.length == pytest.approx(np.linalg.norm(points[-1] - points[0]), abs=1e-12)
-    line = StraightSeam(
-        points[0], math.atan2(2.0, 1.0), SPEED, slope=math.atan2(0.1, math.sqrt(1.25))
-    )
+    line = StraightSeam(points[0], math.atan2(2.0, 1.0), SPEED, slope=math.atan2(0.1, math.sqrt(1.25)))
     t = np.linspace(0.0, seam.duration, 7)
     np.testing.assert_allclose(seam.reference(t).position, line.reference(t).position, atol=1e-12)
     two = SplineSeam(points[[0, -1]], SPEED)
@@ -311,9 +307,7 @@ def test_spline_of_a_circle_converges_to_it() -> None:
         points = np.column_stack([radius * np.cos(angle), radius * np.sin(angle), np.zeros(n)])
         seam = SplineSeam(points, SPEED, closed=True)
         curvature = seam.curvature(np.linspace(0.0, seam.length, 101))
-        return np.max(np.abs(curvature * radius - 1.0)), abs(
-            seam.length / (2 * math.pi * radius) - 1
-        )
+        return np.max(np.abs(curvature * radius - 1.0)), abs(seam.length / (2 * math.pi * radius) - 1)
 
     (curvature_32, length_32), (curvature_64, length_64) = errors(32), errors(64)
     assert 3.5 < curvature_32 / curvature_64 < 4.5  # curvature error O(h^2)

@@ -44,9 +44,7 @@ def test_rates_equal_central_differences_along_the_travel(name: str, model: str)
                         ("theta1_dot", "theta1_ddot")):  # fmt: skip
         numeric = (np.asarray(getattr(after, value)) - getattr(before, value)) / (2 * h)
         exact = np.asarray(getattr(now, rate))
-        np.testing.assert_allclose(
-            exact, numeric, rtol=0, atol=1e-6 * max(1.0, np.abs(exact).max())
-        )
+        np.testing.assert_allclose(exact, numeric, rtol=0, atol=1e-6 * max(1.0, np.abs(exact).max()))
 
 
 def test_signs_uphill_gives_negative_pitch() -> None:

@@ -125,9 +125,7 @@ def test_sine_refuses_bad_terms(arguments: tuple[object, object], name: str) -> 
 
 def test_step_and_ramp_levels() -> None:
     step = StepProfile(0.01, at=1.0, width=0.05)
-    np.testing.assert_allclose(
-        step.height([0.0, 0.975, 1.0, 1.025, 3.0]), [0, 0, 0.005, 0.01, 0.01]
-    )
+    np.testing.assert_allclose(step.height([0.0, 0.975, 1.0, 1.025, 3.0]), [0, 0, 0.005, 0.01, 0.01])
     assert np.abs(step.slope(S)).max() <= step.max_slope * (1 + 1e-12)
     ramp = RampProfile(math.radians(2.0), start=0.5, end=2.0, blend=0.1)
     assert ramp.height(0.4) == 0.0

@@ -23,15 +23,11 @@ from wmm.terrain import (
 def test_each_kind_builds_its_profile() -> None:
     assert parse_terrain_spec("flat") == FlatProfile()
     assert parse_terrain_spec("sine:amplitude=0.005,period=0.5") == SineProfile(0.005, 0.5)
-    assert parse_terrain_spec("sine:amplitude=0.005,period=0.5,phase=0") == SineProfile(
-        0.005, 0.5, 0.0
-    )
+    assert parse_terrain_spec("sine:amplitude=0.005,period=0.5,phase=0") == SineProfile(0.005, 0.5, 0.0)
     assert parse_terrain_spec("sine: amplitude = 0.005;0.001, period=0.5;0.1") == SineProfile(
         [0.005, 0.001], [0.5, 0.1]
     )
-    assert parse_terrain_spec("step:height=0.01,at=1.0,width=0.05") == StepProfile(
-        0.01, at=1.0, width=0.05
-    )
+    assert parse_terrain_spec("step:height=0.01,at=1.0,width=0.05") == StepProfile(0.01, at=1.0, width=0.05)
     assert parse_terrain_spec("ramp:angle_deg=2,start=0.5,end=2") == RampProfile(
         math.radians(2.0), start=0.5, end=2.0
     )

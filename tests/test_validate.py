@@ -26,9 +26,7 @@ VARIANTS = [{}, {"torch_side": "left"}, {"l4": 0.2}]
 # --- broken-file fixtures, built small and inline ------------------------------------------------
 
 
-def link(
-    name: str, mass: object = 1.0, inertia: tuple[object, ...] = INERTIA, com: str = "0 0 0"
-) -> str:
+def link(name: str, mass: object = 1.0, inertia: tuple[object, ...] = INERTIA, com: str = "0 0 0") -> str:
     """A link; mass None gives a massless link without <inertial>."""
     if mass is None:
         return f'<link name="{name}"/>'
@@ -127,9 +125,7 @@ BROKEN = {
         "2 root links .* exactly one root link: attach 'stray'",
     ),
     "two parents": (
-        urdf(
-            link("base"), link("l1"), link("l2"), joint("j1", "base", "l2"), joint("j2", "l1", "l2")
-        ),
+        urdf(link("base"), link("l1"), link("l2"), joint("j1", "base", "l2"), joint("j2", "l1", "l2")),
         "l2",
         "child of both joint 'j1' and joint 'j2': every link but the root",
     ),
@@ -202,9 +198,7 @@ BROKEN = {
     ),
     "negative effort": (
         chain(
-            second=joint(
-                "j2", "l1", "l2", "prismatic", limit='lower="0" upper="1" effort="-1" velocity="1"'
-            )
+            second=joint("j2", "l1", "l2", "prismatic", limit='lower="0" upper="1" effort="-1" velocity="1"')
         ),
         "j2",
         "effort=-1.0>: expected a finite number >= 0 \\[N\\]",
@@ -242,9 +236,7 @@ def test_broken_urdf_names_the_element_and_what_is_valid(case: str) -> None:
     assert caught.value.element == element
 
 
-@pytest.mark.parametrize(
-    "text", ["", "   \n", "not xml at all", "<robot name='t'><link name='a'>", "\x00"]
-)
+@pytest.mark.parametrize("text", ["", "   \n", "not xml at all", "<robot name='t'><link name='a'>", "\x00"])
 def test_unreadable_text_is_a_description_error_naming_the_source(text: str) -> None:
     with pytest.raises(DescriptionError) as caught:
         validate_urdf_text(text, source="broken.urdf")
@@ -256,10 +248,7 @@ def test_unreadable_text_is_a_description_error_naming_the_source(text: str) -> 
 
 
 def test_entity_expansion_is_refused() -> None:
-    laughs = (
-        '<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "lol"><!ENTITY b "&a;&a;">]>'
-        "<robot>&b;</robot>"
-    )
+    laughs = '<?xml version="1.0"?><!DOCTYPE r [<!ENTITY a "lol"><!ENTITY b "&a;&a;">]><robot>&b;</robot>'
     with pytest.raises(DescriptionError, match="entities"):
         validate_urdf_text(laughs)
 
@@ -299,9 +288,7 @@ def test_rod_on_its_own_axis_fails_naming_the_joint() -> None:
     text = chain(leaf=rod, second=joint("j2", "l1", "l2", axis="0 0 1"))
     with pytest.raises(ValidationError):
         validate_urdf_text(text)  # not positive definite: the text check already refuses it
-    with pytest.raises(
-        ValidationError, match="joint 'j2' moves no mass and no inertia about its axis"
-    ) as e:
+    with pytest.raises(ValidationError, match="joint 'j2' moves no mass and no inertia about its axis") as e:
         validate_model(pin.buildModelFromXML(text))
     assert e.value.element == "j2"
     assert "give its child link a mass and an inertia" in str(e.value)
@@ -324,9 +311,7 @@ def test_joint_repeating_its_parents_motion_fails_naming_it() -> None:
         joint("j2", "l1", "l2", origin='xyz="0 0 0.1"'),
         link("l2"),
     )
-    with pytest.raises(
-        ValidationError, match="joint 'j2' moves no mass or inertia that the joints"
-    ) as e:
+    with pytest.raises(ValidationError, match="joint 'j2' moves no mass or inertia that the joints") as e:
         validate_model(pin.buildModelFromXML(text))
     assert e.value.element == "j2"
 
@@ -344,9 +329,7 @@ def test_pinocchio_level_faults_are_caught() -> None:
         validate_model(model)
     model = pin.buildModelFromXML(text)
     model.lowerPositionLimit = np.array([2.0, -1.0])
-    with pytest.raises(
-        ValidationError, match="joint 'j1' has lower position limit 2.0 > upper 1.0"
-    ) as e:
+    with pytest.raises(ValidationError, match="joint 'j1' has lower position limit 2.0 > upper 1.0") as e:
         validate_model(model)
     assert e.value.element == "j1"
 
@@ -394,9 +377,7 @@ def test_checkers_never_see_a_file_that_fails_validation(
         run_check_urdf(tmp_path / "missing.urdf")
 
 
-def test_missing_check_urdf_says_what_to_install(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_missing_check_urdf_says_what_to_install(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(checkers.shutil, "which", lambda name: None)
     monkeypatch.setattr(checkers.sys, "executable", str(tmp_path / "python"))
     monkeypatch.setattr(checkers.sysconfig, "get_path", lambda name: str(tmp_path))
@@ -415,22 +396,15 @@ def test_hanging_checker_and_its_children_are_killed_at_the_timeout(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """A wrapper (as cmeel's check_urdf is) whose child hangs: the whole process group goes."""
-    hang = (
-        "import subprocess, sys\n"
-        "subprocess.run([sys.executable, '-c', 'import time; time.sleep(60)'])"
-    )
+    hang = "import subprocess, sys\nsubprocess.run([sys.executable, '-c', 'import time; time.sleep(60)'])"
     monkeypatch.setattr(checkers, "find_check_urdf", lambda: _fake_checker(tmp_path, hang))
     result = run_check_urdf(_write(tmp_path, "ok.urdf", chain()), timeout=0.5)
     assert result == CheckerResult(ok=False, returncode=None, output="", timed_out=True)
 
 
 @pytest.mark.skipif(os.name != "posix", reason="signals")
-def test_crashing_checker_is_reported_not_raised(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    crash = (
-        "import os, signal, sys\nprint('parsing', flush=True)\nos.kill(os.getpid(), signal.SIGSEGV)"
-    )
+def test_crashing_checker_is_reported_not_raised(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    crash = "import os, signal, sys\nprint('parsing', flush=True)\nos.kill(os.getpid(), signal.SIGSEGV)"
     monkeypatch.setattr(checkers, "find_check_urdf", lambda: _fake_checker(tmp_path, crash))
     result = run_check_urdf(_write(tmp_path, "ok.urdf", chain()))
     assert not result.ok and not result.timed_out

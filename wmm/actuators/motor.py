@@ -161,4 +161,3 @@ class MotorModel:
         if self.coulomb_speed and motor == 0.0 and abs(drive) <= self.coulomb_speed:
             return 0.0
         return (drive - friction) / (1.0 + self.viscous_ratio)
-

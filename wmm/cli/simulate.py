@@ -91,8 +91,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--html", metavar="FILE", help="write the replay here (default: DIR/replay.html)")
     parser.add_argument("--no-html", action="store_true", help="write no replay (it needs meshcat)")
-    parser.add_argument("--experiment", action="store_true",
-                        help="emulate the thesis's experiment (4.2): sensors, servo loops, noise, backlash")
+    parser.add_argument(
+        "--experiment",
+        action="store_true",
+        help="emulate the thesis's experiment (4.2): sensors, servo loops, noise, backlash",
+    )
     parser.add_argument("--dsp-period", metavar="S", help="the experiment's DSP period [s] (default: 0.01)")
     add_set_argument(parser)
     add_arm_arguments(parser)

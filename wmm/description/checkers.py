@@ -123,8 +123,7 @@ def load_with_yourdfpy(path: str | Path, *, timeout: float = 20.0) -> CheckerRes
     result = _run([sys.executable, "-I", "-c", _YOURDFPY_SCRIPT, str(file)], timeout=timeout)
     if result.returncode == 3:
         raise DescriptionError(
-            f"yourdfpy is not installed for {sys.executable}: pip install yourdfpy "
-            f"({result.output.strip()})",
+            f"yourdfpy is not installed for {sys.executable}: pip install yourdfpy ({result.output.strip()})",
             element="yourdfpy",
         )
     return result

@@ -20,9 +20,7 @@ if TYPE_CHECKING:
     import pinocchio
 
 _ZERO_RTOL = 1e-12  # a diagonal entry of M below this times the largest one is zero
-_PIVOT_TOL = (
-    1e-10  # squared sine of the angle between a column of the scaled M and the earlier ones
-)
+_PIVOT_TOL = 1e-10  # squared sine of the angle between a column of the scaled M and the earlier ones
 _UNBOUNDED = math.pi  # sampling bound in place of an infinite position limit
 
 
@@ -70,9 +68,7 @@ def _check_bodies(model: pinocchio.Model) -> None:
     for joint in range(1, model.njoints):
         name = model.names[joint]
         placement = model.jointPlacements[joint]
-        if not (
-            np.all(np.isfinite(placement.translation)) and np.all(np.isfinite(placement.rotation))
-        ):
+        if not (np.all(np.isfinite(placement.translation)) and np.all(np.isfinite(placement.rotation))):
             raise ValidationError(
                 f"joint {name!r} has a non-finite placement in its parent: expected finite numbers",
                 element=name,
@@ -80,9 +76,7 @@ def _check_bodies(model: pinocchio.Model) -> None:
         inertia = model.inertias[joint]
         mass = float(inertia.mass)
         lever, rotational = np.asarray(inertia.lever), np.asarray(inertia.inertia)
-        if not (
-            math.isfinite(mass) and np.all(np.isfinite(lever)) and np.all(np.isfinite(rotational))
-        ):
+        if not (math.isfinite(mass) and np.all(np.isfinite(lever)) and np.all(np.isfinite(rotational))):
             raise ValidationError(
                 f"the body moved by joint {name!r} has a non-finite inertia (mass {mass!r} kg, "
                 f"centre of mass {lever.tolist()} m): expected finite masses, centres and inertias",
@@ -147,9 +141,7 @@ def _check_mass_matrix(model: pinocchio.Model, mass_matrix: np.ndarray, where: s
                 element=name,
             )
         factor[k, k] = math.sqrt(pivot)
-        factor[k + 1 :, k] = (scaled[k + 1 :, k] - factor[k + 1 :, :k] @ factor[k, :k]) / factor[
-            k, k
-        ]
+        factor[k + 1 :, k] = (scaled[k + 1 :, k] - factor[k + 1 :, :k] @ factor[k, :k]) / factor[k, k]
 
 
 def _joint_of_velocity(model: pinocchio.Model, index: int) -> tuple[str, str]:

@@ -108,9 +108,7 @@ def validate_urdf_text(text: str, *, source: str = "URDF") -> UrdfSummary:
 
 def _parse(text: str, source: str) -> ET.Element:
     if not text.strip():
-        raise DescriptionError(
-            f"{source} is empty: expected URDF XML with a <robot> root", element=source
-        )
+        raise DescriptionError(f"{source} is empty: expected URDF XML with a <robot> root", element=source)
     if "<!ENTITY" in text:  # a URDF has no use for them; they can expand exponentially
         raise DescriptionError(f"{source} declares XML entities: a URDF must not", element=source)
     try:
@@ -127,9 +125,7 @@ def _parse(text: str, source: str) -> ET.Element:
             element=source,
         )
     if not robot.get("name", "").strip():
-        raise ValidationError(
-            f'{source}: <robot> has no name: expected <robot name="...">', element=source
-        )
+        raise ValidationError(f'{source}: <robot> has no name: expected <robot name="...">', element=source)
     return robot
 
 
@@ -175,11 +171,7 @@ def _check_joint(name: str, el: ET.Element, links: dict[str, ET.Element]) -> Joi
             element=name,
         )
     parent_tag, child_tag = el.find("parent"), el.find("child")
-    if (
-        parent_tag is not None
-        and child_tag is not None
-        and parent_tag.get("link") == child_tag.get("link")
-    ):
+    if parent_tag is not None and child_tag is not None and parent_tag.get("link") == child_tag.get("link"):
         raise ValidationError(
             f"joint {name!r} has link {parent_tag.get('link')!r} as both parent and child: "
             "a joint connects two different links",
@@ -226,11 +218,7 @@ def _check_limit(name: str, kind: str, limit: ET.Element | None) -> None:
             raise ValidationError(
                 f"joint {name!r} is {kind} but has no <limit>: URDF requires "
                 f'<limit lower="..." upper="..." effort="..." velocity="..."> on {kind} joints'
-                + (
-                    ' (type="continuous" is an unlimited revolute joint)'
-                    if kind == "revolute"
-                    else ""
-                ),
+                + (' (type="continuous" is an unlimited revolute joint)' if kind == "revolute" else ""),
                 element=name,
             )
         return
@@ -249,8 +237,7 @@ def _check_limit(name: str, kind: str, limit: ET.Element | None) -> None:
     (upper,) = _numbers(limit, "upper", 1, what, name, default="0")
     if required and lower > upper:
         raise ValidationError(
-            f"{what}> has lower={lower!r} > upper={upper!r}: expected lower <= upper "
-            f"[{position_unit}]",
+            f"{what}> has lower={lower!r} > upper={upper!r}: expected lower <= upper [{position_unit}]",
             element=name,
         )
 
@@ -316,18 +303,12 @@ def _check_link(name: str, el: ET.Element) -> None:
         )
     mass = _nonnegative(mass_el, "value", f"{what} <mass", name, unit="kg")
     names = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
-    ixx, ixy, ixz, iyy, iyz, izz = (
-        _numbers(inertia_el, n, 1, f"{what} <inertia", name)[0] for n in names
-    )
+    ixx, ixy, ixz, iyy, iyz, izz = (_numbers(inertia_el, n, 1, f"{what} <inertia", name)[0] for n in names)
     tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
     moments = np.linalg.eigvalsh(tensor)  # ascending principal moments
     trace = float(np.sum(np.abs(moments)))
     diagonal = ixy == ixz == iyz == 0.0
-    shown = (
-        f"ixx={ixx!r}, iyy={iyy!r}, izz={izz!r}"
-        if diagonal
-        else f"principal moments {moments.tolist()}"
-    )
+    shown = f"ixx={ixx!r}, iyy={iyy!r}, izz={izz!r}" if diagonal else f"principal moments {moments.tolist()}"
     if mass > 0.0 and not moments[0] > _PD_RTOL * trace:
         raise ValidationError(
             f"{what} has mass {mass!r} kg but an inertia that is not positive definite ({shown}) "
@@ -373,9 +354,7 @@ def _numbers(
     text = el.get(attribute) if el is not None else None
     if text is None:
         if default is None:
-            raise ValidationError(
-                f"{what}> has no {attribute}: expected {_count(count)}", element=element
-            )
+            raise ValidationError(f"{what}> has no {attribute}: expected {_count(count)}", element=element)
         text = default
     tokens = text.split()
     reason = f"it has {len(tokens)}" if len(tokens) != count else ""
@@ -401,8 +380,7 @@ def _nonnegative(
     (value,) = _numbers(el, attribute, 1, what, element, default=default)
     if value < 0.0:
         raise ValidationError(
-            f"{what} {attribute}={value!r}>: expected a finite number >= 0"
-            + (f" [{unit}]" if unit else ""),
+            f"{what} {attribute}={value!r}>: expected a finite number >= 0" + (f" [{unit}]" if unit else ""),
             element=element,
         )
     return value

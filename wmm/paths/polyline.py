@@ -141,9 +141,7 @@ class PolylineSeam(Seam):
         return SeamGeometry(position, tangent, tangent_rate, tangent_rate2, heading)
 
     def _project_guesses(self) -> FloatArray:
-        per_piece = [
-            np.linspace(a, b, 33) for a, b in zip(self._starts[:-1], self._starts[1:], strict=True)
-        ]
+        per_piece = [np.linspace(a, b, 33) for a, b in zip(self._starts[:-1], self._starts[1:], strict=True)]
         return np.unique(np.concatenate(per_piece))
 
 
@@ -190,7 +188,5 @@ def corner_seam(
     for i, leg in enumerate(lengths):
         length = check_positive(f"legs[{i}]", leg)
         direction = heading + sign * angle * i
-        vertices.append(
-            vertices[-1] + length * np.array([math.cos(direction), math.sin(direction), 0.0])
-        )
+        vertices.append(vertices[-1] + length * np.array([math.cos(direction), math.sin(direction), 0.0]))
     return PolylineSeam(np.array(vertices), speed, corner_radius=corner_radius)

@@ -83,9 +83,7 @@ class Seam(ABC):
         bad = ~np.isfinite(flat) | (flat < 0.0) | (flat > self.duration * (1.0 + _ROUND_OFF))
         if np.any(bad):
             value = float(flat[np.flatnonzero(bad)[0]])
-            raise ParameterError(
-                "t", value, f"a time in [0, {self.duration:.9g}] s (the seam's duration)"
-            )
+            raise ParameterError("t", value, f"a time in [0, {self.duration:.9g}] s (the seam's duration)")
         s = np.minimum(self.speed * flat, self.length)
         g = self._geometry(s)
         v = self.speed

@@ -258,7 +258,11 @@ class RobotModel:
         self.check_configuration(q)
         if not self.is_thesis_arm:
             out = {"x": float(q[self._q_index["base_x"]]), "y": float(q[self._q_index["base_y"]])}
-            for key, name in (("phi", "base_yaw"), ("wheel_left", "wheel_left"), ("wheel_right", "wheel_right")):  # noqa: E501
+            for key, name in (
+                ("phi", "base_yaw"),
+                ("wheel_left", "wheel_left"),
+                ("wheel_right", "wheel_right"),
+            ):  # noqa: E501
                 index = self._q_index[name]
                 out[key] = math.atan2(q[index + 1], q[index])
             out["d0"] = float(q[self._q_index["terrain_z"]])
@@ -285,9 +289,7 @@ class RobotModel:
             )
 
 
-def load_robot(
-    params: Parameters | None = None, *, arm: object = None, **overrides: object
-) -> RobotModel:
+def load_robot(params: Parameters | None = None, *, arm: object = None, **overrides: object) -> RobotModel:
     """Load the wmm robot: render the xacro, validate, and build the Pinocchio models.
 
     Args:

@@ -44,9 +44,7 @@ def start_rotation(side_sign: float, angle: float = START_TORCH_ANGLE) -> np.nda
     return np.array([[1.0, 0.0, 0.0], [0.0, -c, side_sign * s], [0.0, -side_sign * s, -c]])
 
 
-def start_target(
-    mount_xyz: Sequence[float], tip_offset: Sequence[float], side_sign: float
-) -> pin.SE3:
+def start_target(mount_xyz: Sequence[float], tip_offset: Sequence[float], side_sign: float) -> pin.SE3:
     """The torch tip's start pose: the mount plus (forward, to the torch side, up) [m]."""
     forward, aside, up = (float(x) for x in tip_offset)
     position = np.asarray(mount_xyz, dtype=float) + (forward, side_sign * aside, up)

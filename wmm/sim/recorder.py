@@ -31,10 +31,7 @@ class ReferenceTable:
         self.times = np.arange(self.size) * dt
         ref = seam.reference(np.minimum(self.times, seam.duration))
         self._ref = ref
-        self._scalars = [
-            np.asarray(getattr(ref, name), dtype=float).tolist()
-            for name in _SCALAR_FIELDS
-        ]
+        self._scalars = [np.asarray(getattr(ref, name), dtype=float).tolist() for name in _SCALAR_FIELDS]
 
     def __getitem__(self, j: int) -> SeamReference:
         """The reference at time ``j * dt`` (float fields, (3,) vectors)."""

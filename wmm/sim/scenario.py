@@ -257,8 +257,16 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
     joints: tuple[float, ...] = tuple(_as_any(changes.get("start_joints", level)))
     changes["start_joints"] = joints
     if model.is_thesis_arm:
-        q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1,
-                                theta2=joints[0], theta3=joints[1], theta4=joints[2])
+        q = model.configuration(
+            x=pose[0],
+            y=pose[1],
+            phi=pose[2],
+            d0=d0,
+            theta1=theta1,
+            theta2=joints[0],
+            theta3=joints[1],
+            theta4=joints[2],
+        )
     else:
         q = model.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1, arm=joints)
     torch = RobotState(model, q).torch_position

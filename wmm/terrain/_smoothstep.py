@@ -15,9 +15,7 @@ from wmm.terrain.profile import FloatArray
 #: Coefficients of S, highest power first, for numpy.polyval.
 _STEP = np.array([-20.0, 70.0, -84.0, 35.0, 0.0, 0.0, 0.0, 0.0])
 #: Integral of S from 0, then S, S', S'', S''' (orders -1 .. 3).
-_POLYNOMIALS = {-1: np.polyint(_STEP), 0: _STEP} | {
-    order: np.polyder(_STEP, order) for order in (1, 2, 3)
-}
+_POLYNOMIALS = {-1: np.polyint(_STEP), 0: _STEP} | {order: np.polyder(_STEP, order) for order in (1, 2, 3)}
 
 #: Largest value of S' (at x = 1/2).
 MAX_SLOPE = 35.0 / 16.0

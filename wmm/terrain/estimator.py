@@ -117,9 +117,7 @@ class TerrainEstimator(abc.ABC):
         d0_dot, theta1_dot = previous.d0_dot, previous.theta1_dot
         if dt > 0.0:
             gain = (
-                1.0
-                if self.rate_bandwidth is None
-                else -math.expm1(-2.0 * math.pi * self.rate_bandwidth * dt)
+                1.0 if self.rate_bandwidth is None else -math.expm1(-2.0 * math.pi * self.rate_bandwidth * dt)
             )
             d0_dot += gain * ((d0 - previous.d0) / dt - d0_dot)
             if not math.isnan(previous.theta1):

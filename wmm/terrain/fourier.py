@@ -33,9 +33,7 @@ class FourierProfile(TerrainProfile):
     b: tuple[float, ...]
     _coefficients: NDArray[np.complex128] = field(repr=False, compare=False)
 
-    def __init__(
-        self, length: float, a0: float = 0.0, a: ArrayLike = (), b: ArrayLike = ()
-    ) -> None:
+    def __init__(self, length: float, a0: float = 0.0, a: ArrayLike = (), b: ArrayLike = ()) -> None:
         """Check and store the series.
 
         Args:
@@ -71,9 +69,7 @@ class FourierProfile(TerrainProfile):
         return 2.0 * math.pi / self.length
 
     @classmethod
-    def from_samples(
-        cls, x: ArrayLike, f: ArrayLike, length: float, n_terms: int
-    ) -> FourierProfile:
+    def from_samples(cls, x: ArrayLike, f: ArrayLike, length: float, n_terms: int) -> FourierProfile:
         """Fit the series to heights sampled uniformly over one period.
 
         The integrals of (2.3) are taken with the trapezoid rule over the period,
@@ -98,15 +94,11 @@ class FourierProfile(TerrainProfile):
         if positions.shape != heights.shape:
             raise ParameterError("f", heights.shape, f"as many samples as x ({positions.size})")
         n_samples = positions.size
-        if n_samples >= 2 and math.isclose(
-            positions[-1] - positions[0], length, rel_tol=1e-9, abs_tol=1e-12
-        ):
+        if n_samples >= 2 and math.isclose(positions[-1] - positions[0], length, rel_tol=1e-9, abs_tol=1e-12):
             positions, heights = positions[:-1], heights[:-1]
             n_samples -= 1
         spacing = length / max(n_samples, 1)
-        if n_samples < 3 or not np.allclose(
-            np.diff(positions), spacing, rtol=1e-9, atol=1e-12 * length
-        ):
+        if n_samples < 3 or not np.allclose(np.diff(positions), spacing, rtol=1e-9, atol=1e-12 * length):
             raise ParameterError(
                 "x", f"{n_samples} samples", f"at least 3 samples spaced {spacing:g} m over L"
             )

@@ -87,9 +87,7 @@ class TerrainProfile(abc.ABC):
             outside = (s < low) | (s > high)
             if outside.any():
                 value = s[outside].flat[0].item()
-                raise ParameterError(
-                    "s", value, f"a distance in [{low:g}, {high:g}] m, the profile's domain"
-                )
+                raise ParameterError("s", value, f"a distance in [{low:g}, {high:g}] m, the profile's domain")
 
     @overload
     def height(self, s: float) -> float: ...

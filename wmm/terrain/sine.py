@@ -33,9 +33,7 @@ class SineProfile(TerrainProfile):
     phases: tuple[float, ...]
     _wavenumbers: FloatArray = field(repr=False, compare=False)
 
-    def __init__(
-        self, amplitudes: ArrayLike, periods: ArrayLike, phases: ArrayLike | None = None
-    ) -> None:
+    def __init__(self, amplitudes: ArrayLike, periods: ArrayLike, phases: ArrayLike | None = None) -> None:
         """Check and store the terms.
 
         Args:
@@ -49,9 +47,7 @@ class SineProfile(TerrainProfile):
         """
         amplitude_values = as_float_tuple("amplitudes", amplitudes)
         period_values = as_float_tuple("periods", periods)
-        phase_values = (
-            (0.0,) * len(amplitude_values) if phases is None else as_float_tuple("phases", phases)
-        )
+        phase_values = (0.0,) * len(amplitude_values) if phases is None else as_float_tuple("phases", phases)
         for index, value in enumerate(amplitude_values):
             if value < 0.0:
                 raise ParameterError(f"amplitudes[{index}]", value, "an amplitude >= 0 [m]")
@@ -86,7 +82,5 @@ class SineProfile(TerrainProfile):
         out = np.empty_like(flat)
         for start in range(0, flat.size, _BLOCK):
             block = flat[start : start + _BLOCK]
-            out[start : start + _BLOCK] = (
-                np.sin(np.outer(block, self._wavenumbers) + offsets) @ gains
-            )
+            out[start : start + _BLOCK] = np.sin(np.outer(block, self._wavenumbers) + offsets) @ gains
         return out.reshape(s.shape)

@@ -122,8 +122,7 @@ def _parse_term(term: str) -> TerrainProfile:
             raise ParameterError(
                 alternatives[0],
                 None if not given else "both",
-                f"exactly one of {', '.join(alternatives)} for {kind}; "
-                f"{kind} takes {', '.join(schema)}",
+                f"exactly one of {', '.join(alternatives)} for {kind}; {kind} takes {', '.join(schema)}",
             )
     return _BUILDERS[kind](values)
 
@@ -147,9 +146,7 @@ def _parse_value(key: str, text: str, kind: str) -> Value:
         try:
             number = float(item)
         except ValueError:
-            raise ParameterError(
-                key, text, "a number" if len(items) == 1 else "numbers as a;b;.."
-            ) from None
+            raise ParameterError(key, text, "a number" if len(items) == 1 else "numbers as a;b;..") from None
         if not math.isfinite(number):
             raise ParameterError(key, text, "finite numbers")
         if kind.startswith("positive") and number <= 0.0:
