@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from wmm.cli import main
@@ -60,3 +61,17 @@ def test_cli_bad_input_is_one_line(args, capsys, tmp_path):
     assert main(["compare", *args, "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("wmm compare: error:")
+
+
+def test_the_corner_preset_breaks_the_law_but_not_the_qp(robot):
+    """A 90 deg corner with a 20 mm fillet at 10 s: the thesis's law asks ~75 rad/s of the wheels."""
+    scenario = preset("corner", duration=20.0)
+    factories = {name: (lambda s, name=name: make_controller(name, s)) for name in ("lyapunov", "lever")}
+    rows, results = compare([scenario], factories)
+    by_controller = {row.controller: row for row in rows}
+    assert by_controller["lyapunov"].violations > 0
+    assert by_controller["lever"].violations == 0
+    assert by_controller["lever"].peak_position_error < by_controller["lyapunov"].peak_position_error / 10
+    heading = results["corner", "lever"]["phi"]
+    turn = np.unwrap(heading)[-1] - np.unwrap(heading)[0]
+    assert turn == pytest.approx(-np.pi / 2 + np.radians(15), abs=0.05)  # 15 deg off leg 1, then along leg 2

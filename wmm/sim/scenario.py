@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any, Literal
 from wmm.control.lyapunov import LyapunovGains
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths.arc import ArcSeam
+from wmm.paths.polyline import corner_seam
 from wmm.paths.seam import Seam
 from wmm.paths.straight import StraightSeam
 from wmm.sensors.tilt import TiltSensor
@@ -38,7 +39,11 @@ if TYPE_CHECKING:
 Compensation = Literal["true", "estimated", "off"]
 Estimator = Literal["chord", "integrating"]
 FloorBehind = Literal["flat", "known"]
-PRESETS = ("arc", "straight", "terrain")
+PRESETS = ("arc", "corner", "straight", "terrain")
+#: The ``corner`` preset: 1 m, a 90 deg turn towards the torch side with this fillet
+#: radius [m], then 6 m (a 60 s run stays on the seam).
+CORNER_LEGS = (1.0, 6.0)
+CORNER_RADIUS = 0.02
 #: Default wavenumber of the trackers of the estimated d0 and theta1 over the travel
 #: [rad/m]: a 52 mm wavelength, 1.9 Hz at 0.1 m/s (MODEL.md section 4's floor is 12.6 rad/m).
 DEFAULT_TRACKING_WAVENUMBER = 120.0
@@ -209,11 +214,13 @@ def _as_any(value: object) -> Any:
 
 
 def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
-    """The thesis's chapter 4 scenarios (table 4-1): ``"straight"`` or ``"arc"``, and ``"terrain"``.
+    """The thesis's chapter 4 scenarios (table 4-1): ``"straight"``, ``"arc"``; ``"terrain"``, ``"corner"``.
 
     Args:
         name: ``"straight"`` (phi_r(0) = 30 deg), ``"arc"`` (radius 0.15 m, turning
-            right) or ``"terrain"`` (``"straight"`` over :data:`TERRAIN_PRESET_SPEC`,
+            right), ``"corner"`` (:data:`CORNER_LEGS` with a 90 deg turn of
+            :data:`CORNER_RADIUS` towards the torch side) or ``"terrain"``
+            (``"straight"`` over :data:`TERRAIN_PRESET_SPEC`,
             unless ``terrain`` is given).
         robot: the :class:`~wmm.robot.model.RobotModel` whose torch sets the seam's
             start; loaded with ``changes["parameters"]`` (or the defaults) and
@@ -275,6 +282,9 @@ def preset(name: str, *, robot: Any = None, **changes: object) -> Scenario:
     seam: Seam
     if name in ("straight", "terrain"):
         seam = StraightSeam(start, seam_heading, speed)
+    elif name == "corner":
+        side = "right" if model.params["torch_side"] == "right" else "left"
+        seam = corner_seam(start, seam_heading, CORNER_LEGS, CORNER_RADIUS, speed, turn=side)
     else:
         side = "right" if model.params["torch_side"] == "right" else "left"
         seam = ArcSeam(start, seam_heading, 0.15, speed, turn=side)
