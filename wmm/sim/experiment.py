@@ -46,7 +46,7 @@ from wmm.actuators.backlash import Backlash
 from wmm.actuators.servo import Servo
 from wmm.control.controller import Command, Controller, Observation
 from wmm.control.lyapunov import LyapunovController
-from wmm.exceptions import ArmNotSupported, ParameterError, SimulationError, UnreachablePose, WmmError
+from wmm.exceptions import ArmNotSupported, SimulationError, WmmError
 from wmm.robot.model import ARM_JOINTS, TORCH_TIP, RobotModel, load_robot
 from wmm.robot.state import RobotState
 from wmm.sensors.potentiometer import JOINT_SPAN, Potentiometer
@@ -57,6 +57,7 @@ from wmm.sim.plant import Plant
 from wmm.sim.recorder import Recorder, ReferenceTable
 from wmm.sim.result import SimulationResult
 from wmm.sim.scenario import Scenario
+from wmm.sim.simulator import Stop, check_start
 from wmm.sim.summary import summarize
 
 logger = logging.getLogger(__name__)
@@ -73,11 +74,6 @@ EXPERIMENT_COLUMNS: tuple[str, ...] = (
     "pwm_saturated",
     "rollers_clipped",
 )
-
-
-class _Stop(Exception):
-    def __init__(self, message: str, time: float) -> None:
-        self.message, self.time = message, time
 
 
 def run_experiment(
@@ -123,7 +119,7 @@ def run_experiment(
     loop = _Experiment(scenario, controller, settings, robot)
     try:
         loop.run()
-    except _Stop as stop:
+    except Stop as stop:
         logger.info("experiment %s stopped at t = %.3f s: %s", scenario.name, stop.time, stop.message)
         raise SimulationError(stop.message, time=stop.time, partial=loop.result(stop.message)) from None
     return loop.result(None)
@@ -145,7 +141,7 @@ class _Experiment:
         self.true = RobotState(robot, q0)
         self.measured = RobotState(robot, q0)
         self._scratch = RobotState(robot, q0)
-        self.limits = _check_start(scenario, self.true)
+        self.limits = check_start(scenario, self.true)
         self.q, self.s = q0.copy(), 0.0
         self.h, self.substeps, self.n = scenario.integration_step, scenario.substeps, scenario.control_steps
         self.period = scenario.control_period
@@ -229,9 +225,9 @@ class _Experiment:
         try:
             cmd = self.controller.step(observation)
         except WmmError as error:
-            raise _Stop(f"the controller failed: {error}", observation.time) from None
+            raise Stop(f"the controller failed: {error}", observation.time) from None
         if not math.isfinite(cmd.v + cmd.w + float(cmd.arm_rates.sum()) + float(cmd.wheel_rates.sum())):
-            raise _Stop(f"non-finite command v={cmd.v}, w={cmd.w}, arm={cmd.arm_rates.tolist()}",
+            raise Stop(f"non-finite command v={cmd.v}, w={cmd.w}, arm={cmd.arm_rates.tolist()}",
                         observation.time)  # fmt: skip
         return cmd
 
@@ -293,10 +289,10 @@ class _Experiment:
     def _check_state(self, q: np.ndarray, t: float) -> None:
         values = q.tolist()
         if not math.isfinite(math.fsum(values)):
-            raise _Stop("the configuration is not finite", t)
+            raise Stop("the configuration is not finite", t)
         for index, name, lower, upper in self.limits:
             if not lower <= values[index] <= upper:
-                raise _Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
+                raise Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
 
     def run(self) -> None:
         for k in range(self.n):
@@ -305,7 +301,7 @@ class _Experiment:
             self._period(k)
         seam = self.scenario.seam
         if self.n >= self.refs.size:
-            raise _Stop(f"the seam ends at t = {seam.duration:.6g} s (length {seam.length:.6g} m)",
+            raise Stop(f"the seam ends at t = {seam.duration:.6g} s (length {seam.length:.6g} m)",
                         self.n * self.period)  # fmt: skip
         self._period(self.n, final=True)
 
@@ -336,21 +332,3 @@ class _Experiment:
             "experiment": self.settings.as_dict(), "wmm_version": __version__,
         }  # fmt: skip
         return SimulationResult(columns, summary, metadata)
-
-
-def _check_start(scenario: Scenario, state: RobotState) -> list[tuple[int, str, float, float]]:
-    """The start against the joint limits and the arm's reach (as the simulator checks it)."""
-    robot, model, margin = state.robot, state.robot.model, scenario.max_joint_excursion
-    limits = []
-    for name, value in zip(ARM_JOINTS, scenario.start_joints, strict=True):
-        index = robot.q_index(name)
-        lower, upper = float(model.lowerPositionLimit[index]), float(model.upperPositionLimit[index])
-        if not lower <= value <= upper:
-            expected = f"an angle in [{lower:.4g}, {upper:.4g}] rad"
-            raise ParameterError(f"start_joints ({name})", value, expected)
-        limits.append((index, name, lower - margin, upper + margin))
-    reach = float(robot.params["l2"]) + float(robot.params["l3"])
-    gap = float(np.linalg.norm(scenario.seam.reference(0.0).position - state.torch_position))
-    if gap > reach:
-        raise UnreachablePose(f"the seam starts {gap:.3f} m from the torch; the arm reaches {reach:.3f} m")
-    return limits

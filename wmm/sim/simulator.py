@@ -43,7 +43,9 @@ Mode = Literal["sampled", "continuous"]
 SINGULAR_TOLERANCE = 1e-6
 
 
-class _Stop(Exception):
+class Stop(Exception):  # noqa: N818 - a signal inside the loop, not an error users see
+    """Raised inside a simulation loop to stop it: the reason and the simulated time [s]."""
+
     def __init__(self, message: str, time: float) -> None:
         self.message, self.time = message, time
 
@@ -94,20 +96,29 @@ def simulate(
     else:
         q0 = robot.configuration(x=x, y=y, phi=phi, d0=d0, theta1=theta1, arm=scenario.start_joints)
     state = RobotState(robot, q0)
-    limits = _check_start(scenario, state)
+    limits = check_start(scenario, state)
     controller.reset(state)
     loop = _Loop(scenario, controller, plant, state, limits, mode, record_every_step)
     try:
         loop.run()
-    except _Stop as stop:
+    except Stop as stop:
         result = loop.result(stopped=stop.message)
         logger.info("simulation %s stopped at t = %.3f s: %s", scenario.name, stop.time, stop.message)
         raise SimulationError(stop.message, time=stop.time, partial=result) from None
     return loop.result(stopped=None)
 
 
-def _check_start(scenario: Scenario, state: RobotState) -> list[tuple[int, str, float, float]]:
-    """Check the start against the joint limits and the arm's reach; return the limits."""
+def check_start(scenario: Scenario, state: RobotState) -> list[tuple[int, str, float, float]]:
+    """Check the start against the joint limits and the arm's reach; return the limits.
+
+    Returns:
+        (q index, joint name, lower, upper) per arm joint: the limits widened by the
+        scenario's ``max_joint_excursion``, past which a run stops.
+
+    Raises:
+        ParameterError: a start joint outside its limits.
+        UnreachablePose: a seam that starts beyond the arm's reach.
+    """
     robot = state.robot
     model = robot.model
     limits = []
@@ -163,7 +174,7 @@ class _Loop:
         t = j * self.grid_dt
         if j >= self.refs.size:
             seam = self.scenario.seam
-            raise _Stop(f"the seam ends at t = {seam.duration:.6g} s (length {seam.length:.6g} m)", t)
+            raise Stop(f"the seam ends at t = {seam.duration:.6g} s (length {seam.length:.6g} m)", t)
         state = self.state
         state.update(q, check=False)
         if check:
@@ -172,25 +183,25 @@ class _Loop:
             sample = check and j % self.stride == 0
             rates, gradient = self.terrain_feed.observe(t, s, self._last_v, sample=sample)
         except WmmError as error:
-            raise _Stop(f"the terrain estimator failed: {error}", t) from None
+            raise Stop(f"the terrain estimator failed: {error}", t) from None
         try:
             cmd = self.controller.step(Observation(t, state, self.refs[j], rates, gradient))
         except WmmError as error:
-            raise _Stop(f"the controller failed: {error}", t) from None
+            raise Stop(f"the controller failed: {error}", t) from None
         if not math.isfinite(cmd.v + cmd.w + float(cmd.arm_rates.sum()) + float(cmd.wheel_rates.sum())):
-            raise _Stop(f"non-finite command v={cmd.v}, w={cmd.w}, arm={cmd.arm_rates.tolist()}", t)
+            raise Stop(f"non-finite command v={cmd.v}, w={cmd.w}, arm={cmd.arm_rates.tolist()}", t)
         if cmd.damping > 0.0 and state.singularity_measure() < SINGULAR_TOLERANCE:
-            raise _Stop(f"the arm is singular (measure {state.singularity_measure():.3g} m)", t)
+            raise Stop(f"the arm is singular (measure {state.singularity_measure():.3g} m)", t)
         self._last_v = cmd.v
         return cmd
 
     def _check_state(self, q: np.ndarray, t: float) -> None:
         values = q.tolist()
         if not math.isfinite(math.fsum(values)):
-            raise _Stop("the configuration is not finite", t)
+            raise Stop("the configuration is not finite", t)
         for index, name, lower, upper in self.limits:
             if not lower <= values[index] <= upper:
-                raise _Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
+                raise Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
 
     def _record(self, j: int, cmd: Command, q: np.ndarray, s: float) -> None:
         terrain = self.plant.terrain_rates(s, cmd.v)
