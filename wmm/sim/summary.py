@@ -44,7 +44,8 @@ def summarize(columns: Mapping[str, np.ndarray], **extra: object) -> dict[str, o
     values); ``settling_time`` [s] or None (:func:`settling_time`); ``final_e1`` ..
     ``final_e4``, ``final_position_error``, ``final_P_mx``; ``peak_wheel_rate``,
     ``peak_joint_rate`` [rad/s]; ``max_V_increase`` (the largest rise of the Lyapunov
-    function (2.19) between consecutive samples, 0 if it never rises) and
+    function (2.19) between consecutive samples, 0 if it never rises, None for a
+    controller without one) and
     ``max_V_increase_relative`` (the same divided by V before the rise);
     ``saturation_count`` (samples at which a rate limit bound); ``n_samples``;
     ``duration`` [s]; plus ``extra`` (the simulator adds step counts and the stop reason).
@@ -70,7 +71,10 @@ def summarize(columns: Mapping[str, np.ndarray], **extra: object) -> dict[str, o
     out["peak_joint_rate"] = float(np.max(joints))
     lyapunov = columns["V"]
     rises = np.diff(lyapunov)
-    if rises.size and np.max(rises) > 0.0:
+    if np.isnan(lyapunov).all():  # a controller without a Lyapunov function (the QP)
+        out["max_V_increase"] = None
+        out["max_V_increase_relative"] = None
+    elif rises.size and np.nanmax(rises) > 0.0:
         k = int(np.argmax(rises))
         out["max_V_increase"] = float(rises[k])
         before = np.maximum(lyapunov[:-1], np.finfo(float).tiny)
