@@ -265,3 +265,29 @@ def test_acceleration_limits_bound_each_change(straight):
         assert np.abs(np.diff(result[name])).max() <= step * (1 + 1e-9), name
     free = simulate(scenario, QPController())
     assert np.abs(np.diff(free["w"])).max() > step  # without the limit the command jumps
+
+
+def test_true_terrain_compensation_through_the_speed_column(robot):
+    """The floor's motion of the torch is J_terrain gradient v: exact at the v the QP picks."""
+    from wmm.control.controller import Observation as Seen
+    from wmm.paths import StraightSeam
+
+    scenario = preset("terrain", robot=robot, duration=5.0)
+    heading = math.radians(30.0)
+    start = simulate(scenario.with_changes(duration=0.01), robot=robot)  # the preset's start on its floor
+    q = robot.configuration(
+        phi=heading, d0=start["d0"][0], theta1=start["theta1"][0], theta2=start["theta2"][0],
+        theta3=start["theta3"][0], theta4=start["theta4"][0],
+    )  # fmt: skip
+    torch = RobotState(robot, q).torch_position
+    on_seam = scenario.with_changes(seam=StraightSeam(torch, heading, 0.1), start_pose=(0.0, 0.0, heading))
+
+    class PreviousSpeed(QPController):
+        def step(self, observation):
+            o = observation
+            return super().step(Seen(o.time, o.state, o.reference, o.terrain_rates))
+
+    exact = np.abs(simulate(on_seam, QPController(), robot=robot)["e3"]).max()
+    lagging = np.abs(simulate(on_seam, PreviousSpeed(), robot=robot)["e3"]).max()
+    assert exact <= 1e-4  # the 10 ms hold alone
+    assert lagging > 2.0 * exact

@@ -173,8 +173,19 @@ class QPBuilder:
             return self._reach_home
         return self._reach_home * max(0.0, 1.0 - abs(heading_error) / retract)
 
-    def build(self, reference: SeamReference, terrain_rates: tuple[float, float] = (0.0, 0.0)) -> QPProblem:
+    def build(
+        self,
+        reference: SeamReference,
+        terrain_rates: tuple[float, float] = (0.0, 0.0),
+        terrain_gradient: tuple[float, float] | None = None,
+    ) -> QPProblem:
         """The QP of the current state against ``reference`` (a scalar-time reference).
+
+        The terrain moves the torch through the ``terrain_z``/``terrain_pitch`` columns.
+        Given its gradient over the distance travelled (dd0/ds [-], dtheta1/ds [rad/m]),
+        that motion is ``J_terrain gradient v``, linear in the platform speed v the QP
+        solves for, so it enters the v column and is exact at the speed chosen; else
+        ``terrain_rates`` (d0dot [m/s], theta1dot [rad/s]) are fed forward as they are.
 
         Also leaves the tracking errors (2.16) of this instant in :attr:`errors`.
         The arithmetic is scalar where numpy's per-call cost would dominate: this
@@ -191,10 +202,23 @@ class QPBuilder:
         d0dot, theta1dot = terrain_rates
         if not math.isfinite(d0dot + theta1dot):
             raise ConfigurationError(f"non-finite terrain rates {terrain_rates}")
-        if d0dot != 0.0 or theta1dot != 0.0:
-            t0, t1 = self._terrain_v
+        t0, t1 = self._terrain_v
+        selection = self._selection
+        reach_v = 0.0  # the terrain's share of Pdot_mx per unit v
+        if terrain_gradient is not None:
+            g0, g1 = float(terrain_gradient[0]), float(terrain_gradient[1])
+            if not math.isfinite(g0 + g1):
+                raise ConfigurationError(f"non-finite terrain gradient {terrain_gradient}")
+            selection[t0, 0], selection[t1, 0] = g0, g1
+            if g0 != 0.0 or g1 != 0.0:
+                reach_v = float(c * (jacobian[0, t0] * g0 + jacobian[0, t1] * g1))
+                reach_v += float(s * (jacobian[1, t0] * g0 + jacobian[1, t1] * g1))
+            drift = _NO_DRIFT
+        elif d0dot != 0.0 or theta1dot != 0.0:
+            selection[t0, 0] = selection[t1, 0] = 0.0
             drift = (jacobian[:, t0] * d0dot + jacobian[:, t1] * theta1dot).tolist()
         else:
+            selection[t0, 0] = selection[t1, 0] = 0.0
             drift = _NO_DRIFT
 
         speed, turn = float(reference.speed), float(reference.turn_rate)
@@ -228,7 +252,7 @@ class QPBuilder:
         # Least squares ||A u - d||^2 from one buffer [A | -d]: P = A^T A, q = -A^T d. A's rows
         # (weights folded in): the tip's twist J S (6; the wheels do not move the tip),
         # Pdot_mx (the arm's share of c xdot + s ydot), and the regularisation.
-        selection, rows = self._selection, self._rows
+        rows = self._rows
         selection[self._bx, 0], selection[self._by, 0] = c, s
         rows[6, 0], rows[6, 1] = self._w_reach * c, self._w_reach * s
         augmented = self._augmented
@@ -236,7 +260,7 @@ class QPBuilder:
         if self._mounted:
             rows[7, 0], rows[7, 1] = -self._w_reach * s, self._w_reach * c
         augmented[: self._task_rows, :n] = (rows @ jacobian) @ selection
-        augmented[6, 0] = augmented[6, 1] = 0.0
+        augmented[6, 0], augmented[6, 1] = self._w_reach * reach_v, 0.0
         if self._mounted:
             augmented[7, 0] = augmented[7, 1] = 0.0
         kp, ko = cfg.position_gain, cfg.orientation_gain

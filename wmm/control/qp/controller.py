@@ -54,7 +54,9 @@ class QPController(Controller):
             self.reset(observation.state)
             builder = self._builder
             assert builder is not None
-        problem = builder.build(observation.reference, observation.terrain_rates)
+        problem = builder.build(
+            observation.reference, observation.terrain_rates, observation.terrain_gradient
+        )
         # The builder refused non-finite inputs, so the problem is finite: no second check.
         u = self.solver.solve(problem, check=False).unwrap(problem)
         builder.remember(u)
