@@ -224,3 +224,13 @@ def test_the_lyapunov_law_refuses_another_arm_and_points_to_the_qp(ur5, capsys):
     status = main(["simulate", "straight", "--arm", "ur5", "--controller", "lyapunov", "--duration", "0.1"])
     assert status == 2 and "--controller qp" in capsys.readouterr().err
     assert issubclass(ArmNotSupported, WmmError)
+
+
+def test_thesis_arm_parameters_are_refused_with_a_mounted_arm():
+    from wmm.exceptions import ParameterError
+    from wmm.robot import load_robot as load
+
+    for name, value in (("torch_tilt", 0.2), ("l2", 0.3), ("joint2_upper", 1.0)):
+        with pytest.raises(ParameterError, match="mounted arm"):
+            load(arm="ur5", **{name: value})
+    assert load(arm="ur5", r=0.03).params["r"] == 0.03  # the platform's own parameters still apply

@@ -75,7 +75,7 @@ def test_the_banner_names_no_machine_path():
         ("l1=inf", "finite"),
         ("b=wide", "a number [m]"),
         ("torch_side=up", "one of right, left"),
-        ("torch_tilt=45", None),  # valid: radians, silly but legal
+        ("torch_tilt=45", "45deg"),  # 45 would be radians: refused, and the message says how to write degrees
         ("torch_tilt=45m", "deg"),
         ("joint2_lower=2.5", "joint2_upper"),
         ("l1=0.05", "r + deck_height"),

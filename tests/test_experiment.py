@@ -81,12 +81,10 @@ def test_noise_is_seeded(robot):
 
 
 def test_qp_controller_through_the_protocol(robot):
-    qp = pytest.importorskip("wmm.control.qp")
+    from wmm.control.qp import QPController
+
     scenario = preset("straight", robot=robot, duration=2.0)
-    try:
-        controller = qp.QPController(control_period=0.01)
-    except Exception as error:  # the lead engineer's QP may be unfinished
-        pytest.skip(f"QPController not usable: {error}")
+    controller = QPController(control_period=0.01)
     run = run_experiment(scenario, controller, settings=ExperimentSettings(), robot=robot)
     assert run.metadata["controller"] == "qp" and np.isfinite(run["e1"]).all()
 
@@ -133,3 +131,13 @@ def test_figures(robot, tmp_path):
     assert [p.stem for p in paths] == [stem for _, stem in EXPERIMENT_FIGURES]
     assert all(p.stat().st_size > 1000 for p in paths)
     assert len(velocity_response_figure().axes) == 1
+
+
+@pytest.mark.parametrize("compensation", ["true", "estimated", "off"])
+def test_ideal_experiment_is_the_simulator_on_terrain(compensation):
+    """The terrain the controller compensates reaches it the same way as in simulate()."""
+    scenario = preset("terrain", duration=2.0, compensation=compensation)
+    expected = simulate(scenario)
+    got = run_experiment(scenario, settings=ExperimentSettings.ideal())
+    for name in ("e1", "e2", "e3", "e4", "d0_est", "theta1_est"):
+        np.testing.assert_allclose(got[name], expected[name], rtol=0, atol=1e-12, err_msg=name)

@@ -119,7 +119,10 @@ def test_every_solver_agrees_with_the_reference(robot, rng, name):
         got = solver.solve(problem).unwrap(problem)
         scale = max(1.0, float(np.linalg.norm(expected)))
         assert np.linalg.norm(got - expected) <= SOLVER_TOLERANCE[name] * scale, name
-        active += problem.violation(expected) > -1e-9
+        slack = np.concatenate(
+            (problem.h - problem.G @ expected, expected - problem.lb, problem.ub - expected)
+        )
+        active += slack.min() < 1e-9
     assert active > 0  # some problems did bind a limit
 
 
@@ -291,3 +294,12 @@ def test_true_terrain_compensation_through_the_speed_column(robot):
     lagging = np.abs(simulate(on_seam, PreviousSpeed(), robot=robot)["e3"]).max()
     assert exact <= 1e-4  # the 10 ms hold alone
     assert lagging > 2.0 * exact
+
+
+def test_the_simulator_gives_the_qp_its_control_period(straight):
+    """Acceleration and position bounds are per period: the QP must hold its command for the scenario's."""
+    controller = QPController(QPSettings(acceleration_limit=0.2))  # built for 10 ms
+    scenario = straight.with_changes(duration=1.0, control_period=0.005)
+    result = simulate(scenario, controller)
+    assert controller.control_period == 0.005
+    assert np.abs(np.diff(result["w"])).max() <= 0.2 * 0.005 * (1 + 1e-9)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pinocchio as pin
 import pytest
 
 from wmm.control import LyapunovGains
@@ -193,4 +192,3 @@ def test_record_every_step_and_plant_agree(robot):
     state = RobotState(robot, q)
     np.testing.assert_allclose(state.torch_position, [r["torch_x"][-1], r["torch_y"][-1], r["torch_z"][-1]],
                                atol=1e-14)  # fmt: skip
-    assert pin.__version__

@@ -32,6 +32,9 @@ def test_each_kind_builds_its_profile() -> None:
         math.radians(2.0), start=0.5, end=2.0
     )
     assert parse_terrain_spec("iso8608:class=A,seed=1,length=10") == RandomProfile.iso8608(
+        "A", seed=1, length=10.0, periodic=True
+    )  # a spec's random floor repeats (the caster starts behind s = 0)
+    assert parse_terrain_spec("iso8608:class=A,seed=1,length=10,periodic=false") == RandomProfile.iso8608(
         "A", seed=1, length=10.0
     )
     assert parse_terrain_spec("industrial:seed=2,periodic=true") == RandomProfile.industrial_floor(

@@ -6,6 +6,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from wmm.exceptions import OutputError
+
 
 def _file_mode() -> int:
     """The mode ``open()`` would give a new file: 0o666 less the process's umask."""
@@ -28,11 +30,16 @@ def write_bytes_atomic(path: str | os.PathLike[str], payload: bytes) -> Path:
         The path written.
 
     Raises:
-        OSError: the folder or the file cannot be written.
+        OutputError: the folder or the file cannot be written (nothing is left behind).
     """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        if target.is_dir():
+            raise IsADirectoryError(f"{target} is a folder")
+        target.parent.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    except OSError as error:
+        raise OutputError(target, error.strerror or error) from None
     try:
         os.chmod(temporary, _MODE)
         with os.fdopen(handle, "wb") as stream:
@@ -40,10 +47,26 @@ def write_bytes_atomic(path: str | os.PathLike[str], payload: bytes) -> Path:
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, target)
-    except BaseException:
+    except BaseException as error:
         Path(temporary).unlink(missing_ok=True)
+        if isinstance(error, OSError):
+            raise OutputError(target, error.strerror or error) from None
         raise
     return target
+
+
+def ensure_folder(path: str | os.PathLike[str]) -> Path:
+    """Create the folder ``path`` (and its parents) now, before any long computation.
+
+    Raises:
+        OutputError: it cannot be created, or a file stands there.
+    """
+    folder = Path(path)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise OutputError(folder, error.strerror or error) from None
+    return folder
 
 
 def write_text_atomic(path: str | os.PathLike[str], text: str) -> Path:

@@ -80,6 +80,21 @@ class FrameNotFound(WmmError, KeyError):
         return f"no {self.kind} named {self.name!r}; the model has: " + ", ".join(self.known)
 
 
+class OutputError(WmmError, OSError):
+    """A file or folder that cannot be written (a path under a file, no space, no permission).
+
+    Attributes:
+        path: the path that could not be written.
+    """
+
+    def __init__(self, path: object, reason: object) -> None:
+        self.path = str(path)
+        super().__init__(f"cannot write {self.path}: {reason}")
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
 class ConfigurationError(WmmError, ValueError):
     """A configuration or velocity vector of the wrong size or with non-finite entries."""
 

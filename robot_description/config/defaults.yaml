@@ -8,7 +8,9 @@
 #
 # The xacro file reads this file for its defaults; wmm reads it to check the
 # names and values a user overrides (xacro itself ignores a mistyped name).
-# "check" says what wmm accepts: positive, nonnegative, finite, or a choice.
+# "check" says what wmm accepts: positive, nonnegative, finite, half_angle (an angle
+# in (-pi/2, pi/2) rad: a bare 45 would be radians, so degrees need the deg suffix),
+# or a choice.
 # Inertias are not listed: each follows from its link's mass and primitive
 # shape (solid box, cylinder or cone of the sizes below).
 
@@ -26,7 +28,7 @@ l3:             {value: 0.25, unit: m, check: positive, source: "thesis ch. 4", 
 l4:             {value: 0.10, unit: m, check: positive, source: assumed (the thesis omits it), doc: link 4, joint4 to the lateral offset}
 l5:             {value: 0.25, unit: m, check: positive, source: "thesis ch. 4", doc: lateral offset of the torch tip (moving-frame y)}
 link_radius:    {value: 0.012, unit: m, check: positive, source: assumed, doc: radius of the arm's tubes (visual and inertia)}
-torch_tilt:     {value: 0.7853981633974483, unit: rad, check: finite, source: "thesis 2.1 (45 deg)", doc: torch axis from straight down towards the wall}
+torch_tilt:     {value: 0.7853981633974483, unit: rad, check: half_angle, source: "thesis 2.1 (45 deg)", doc: torch axis from straight down towards the wall}
 torch_length:   {value: 0.08, unit: m, check: positive, source: assumed, doc: torch mount to tip, along the torch axis}
 torch_side:     {value: right, unit: "", check: [right, left], source: "thesis 2.11 (P_my = -l5)", doc: side of the path the torch and the wall are on}
 
@@ -56,4 +58,4 @@ mast_mass:      {value: 0.5, unit: kg, check: positive, source: assumed, doc: ma
 link2_mass:     {value: 0.5, unit: kg, check: positive, source: assumed, doc: link 2 with the joint3 motor (solid cylinder)}
 link3_mass:     {value: 0.5, unit: kg, check: positive, source: assumed, doc: link 3 with the joint4 motor (solid cylinder)}
 link4_mass:     {value: 0.2, unit: kg, check: positive, source: assumed, doc: link 4 and the lateral bar (solid cylinder)}
-torch_mass:     {value: 0.4, unit: kg, check: positive, source: assumed, doc: welding torch (solid cone)}
+torch_mass:     {value: 0.4, unit: kg, check: positive, source: assumed, doc: welding torch (solid cylinder; drawn as a tapered nozzle)}

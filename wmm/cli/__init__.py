@@ -12,6 +12,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from wmm.exceptions import WmmError
 
@@ -20,11 +21,19 @@ COMMANDS = ("simulate", "compare", "disturbance", "sweep", "export_urdf", "pose"
 EXIT_USER_ERROR = 2
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr and exit status 2, like a WmmError."""
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``wmm COMMAND: error: MESSAGE`` and exit with status 2."""
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser with every subcommand registered."""
     from wmm import __version__
 
-    parser = argparse.ArgumentParser(
+    parser = _OneLineParser(
         prog="wmm",
         description="Modelling, control and simulation of a welding mobile manipulator.",
     )

@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the comparison, print the table, write the table and the figure."""
     from dataclasses import asdict
 
-    from wmm._atomic import write_text_atomic
+    from wmm._atomic import ensure_folder, write_text_atomic
     from wmm.control.factory import make_controller
     from wmm.exceptions import check_positive
     from wmm.plots.compare_figure import write_comparison_figure
@@ -71,9 +71,9 @@ def run(args: argparse.Namespace) -> int:
         changes["arm"] = mount
     scenarios = [preset(name, **changes) for name in names]
     factories = {name: (lambda scenario, name=name: make_controller(name, scenario)) for name in controllers}
+    folder = ensure_folder(Path(args.out) if args.out else DEFAULT_FOLDER)  # before the runs
     rows, results = compare(scenarios, factories)
     print(format_table(rows))
-    folder = Path(args.out) if args.out else DEFAULT_FOLDER
     write_text_atomic(folder / "comparison.json", json.dumps([asdict(row) for row in rows], indent=2) + "\n")
     figure = write_comparison_figure(results, folder / "comparison.png")
     print(f"wrote {folder / 'comparison.json'} and {figure}")

@@ -8,6 +8,7 @@ import sys
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
+from wmm._atomic import ensure_folder
 from wmm.cli._arm import add_arm_arguments, arm_mount
 from wmm.cli.export_urdf import add_set_argument
 from wmm.control.factory import CONTROLLERS, make_controller
@@ -64,11 +65,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the ``simulate`` subcommand."""
     parser = subparsers.add_parser(
         "simulate",
-        help="run a scenario of the thesis (straight, arc) and write its results and figures",
+        help="run a scenario (straight, arc, terrain, corner) and write its results and figures",
         description="Simulate a preset of the thesis's chapter 4; write timeseries.csv, summary.json "
         "and the six figures; print the summary.",
     )
-    parser.add_argument("scenario", metavar="SCENARIO", help="preset: straight, arc or terrain")
+    parser.add_argument("scenario", metavar="SCENARIO", help="preset: straight, arc, terrain or corner")
     parser.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_ROOT}/SCENARIO)")
     parser.add_argument("--duration", metavar="S", help="simulated time [s] (default: the preset's, 60)")
     parser.add_argument("--control-period", metavar="S", help="controller period [s] (default: 0.01)")
@@ -187,7 +188,11 @@ def run(args: argparse.Namespace) -> int:
     if args.scenario not in PRESETS:
         raise ParameterError("SCENARIO", args.scenario, "one of " + ", ".join(PRESETS))
     scenario = preset(args.scenario, **scenario_changes(args))
-    folder = Path(args.out) if args.out else DEFAULT_ROOT / args.scenario
+    folder = ensure_folder(Path(args.out) if args.out else DEFAULT_ROOT / args.scenario)  # before the run
+    if args.html and not args.no_html:
+        if Path(args.html).is_dir():
+            raise ParameterError("--html", args.html, "a file name, not a folder")
+        ensure_folder(Path(args.html).parent)
     seam = args.scenario if args.scenario in FIGURES else "straight"
     result: SimulationResult | None
     failure: SimulationError | None = None

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from wmm._atomic import ensure_folder
 from wmm.exceptions import ParameterError
 
 #: Where the table and the figure go without ``--out``.
@@ -80,7 +81,11 @@ def _add_grid_arguments(study: argparse.ArgumentParser) -> None:
         help="a running Dask scheduler (default: a local cluster on 127.0.0.1)",
     )
     study.add_argument("--batch", action="store_true", help="the closed-form batch path (fast; flat ground)")
-    study.add_argument("--out", metavar="DIR", help=f"folder to write (default: {DEFAULT_OUT})")
+    study.add_argument(
+        "--out",
+        metavar="DIR",
+        help="folder to write (default: wmm-results/sweep, or wmm-results/lever for the lever study)",
+    )
     study.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -156,8 +161,8 @@ def run(args: argparse.Namespace) -> int:
     from wmm.sweep.studies import convergence_region
 
     positions, headings, fixed, options = _grid_options(args)
+    out = ensure_folder(Path(args.out) if args.out else DEFAULT_OUT)  # before the runs
     region = convergence_region(positions, headings, fixed=fixed, batch=args.batch, **options)  # type: ignore[arg-type]
-    out = Path(args.out) if args.out else DEFAULT_OUT
     paths = region.table.write(out, stem=STEM)
     paths.append(region.write_figure(out / f"{STEM}.png"))
     print(region.describe())
@@ -171,8 +176,8 @@ def run_lever(args: argparse.Namespace) -> int:
     from wmm.sweep.lever_study import lever_arm_study
 
     positions, headings, fixed, options = _grid_options(args)
+    out = ensure_folder(Path(args.out) if args.out else DEFAULT_OUT.parent / "lever")  # before the runs
     study = lever_arm_study(positions, headings, fixed=fixed, batch=args.batch, **options)  # type: ignore[arg-type]
-    out = Path(args.out) if args.out else DEFAULT_OUT.parent / "lever"
     print(study.describe())
     for path in study.write(out):
         print(f"wrote {path}")

@@ -31,7 +31,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "result", nargs="?", metavar="RESULT_DIR", help="a folder written by SimulationResult.save"
     )
     parser.add_argument(
-        "--scenario", metavar="NAME", help="simulate a preset scenario (straight, arc) and replay it"
+        "--scenario", metavar="NAME", help="simulate a preset (straight, arc, terrain, corner) and replay it"
     )
     parser.add_argument("--duration", type=float, metavar="S", help="simulated time of --scenario [s]")
     parser.add_argument(

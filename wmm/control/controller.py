@@ -111,6 +111,13 @@ class Controller(ABC):
     def reset(self, state: RobotState) -> None:  # noqa: B027 - optional hook
         """Prepare for a new run starting at ``state`` (read robot parameters, clear memory)."""
 
+    def set_control_period(self, period: float) -> None:  # noqa: B027 - optional hook
+        """The period [s] each command will be held for; the simulators call it before :meth:`reset`.
+
+        Controllers whose command depends on the period (the QP turns position limits
+        into rate bounds over it) override this; the default ignores it.
+        """
+
     @abstractmethod
     def step(self, observation: Observation) -> Command:
         """The command to hold until the next control instant."""

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from wmm.exceptions import ArmNotSupported
+from wmm.exceptions import ArmNotSupported, check_positive
 from wmm.robot.damped import damped_pinv
 from wmm.robot.model import TORCH_TIP, RobotModel
 from wmm.robot.state import RobotState
@@ -100,10 +100,10 @@ class ActuatorMapping:
     ) -> None:
         require_thesis_arm(state.robot, "the actuator mapping (2.25)")
         self.state = state
-        self.wheel_limit = wheel_limit
-        self.joint_limit = joint_limit
-        self.threshold = threshold
-        self.max_damping = max_damping
+        self.wheel_limit = None if wheel_limit is None else check_positive("wheel_limit", wheel_limit)
+        self.joint_limit = None if joint_limit is None else check_positive("joint_limit", joint_limit)
+        self.threshold = check_positive("threshold", threshold)
+        self.max_damping = check_positive("max_damping", max_damping)
         robot = state.robot
         self._model, self._data = state.model, state.data
         self._tip = robot.frame_id(TORCH_TIP)

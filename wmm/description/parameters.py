@@ -37,7 +37,8 @@ class ParameterSpec:
         name: the parameter's name, also the xacro argument's.
         default: the default value (SI units, radians), or a word for a choice.
         unit: the SI unit of the value ("" for a choice).
-        check: "positive", "nonnegative", "finite", or the tuple of valid words.
+        check: "positive", "nonnegative", "finite", "half_angle" (in (-pi/2, pi/2) rad),
+            or the tuple of valid words.
         source: "thesis ..." or "assumed ...".
         doc: what the parameter is.
     """
@@ -72,6 +73,10 @@ class ParameterSpec:
             raise ParameterError(self.name, value, f"a number > 0 [{self.unit}]")
         if self.check == "nonnegative" and number < 0.0:
             raise ParameterError(self.name, value, f"a number >= 0 [{self.unit}]")
+        if self.check == "half_angle" and not -math.pi / 2 < number < math.pi / 2:
+            raise ParameterError(
+                self.name, value, "an angle in (-pi/2, pi/2) rad, or degrees with 'deg' (45deg)"
+            )
         return number
 
     def _to_number(self, value: object) -> float:

@@ -28,7 +28,7 @@ import pinocchio as pin
 
 from wmm.description.parameters import Parameters
 from wmm.description.render import render_urdf
-from wmm.exceptions import ArmNotSupported, ConfigurationError, FrameNotFound
+from wmm.exceptions import ArmNotSupported, ConfigurationError, FrameNotFound, ParameterError
 
 if TYPE_CHECKING:
     from wmm.description.compose import ArmMount
@@ -200,8 +200,7 @@ class RobotModel:
             DEFAULT_ARM_ANGLES[k] if theta is None else theta for k, theta in enumerate(thetas)
         )
         values = (x, y, phi, d0, theta1, theta2, theta3, theta4, wheel_left, wheel_right)
-        if not all(math.isfinite(value) for value in values):
-            raise ConfigurationError(f"non-finite coordinate in {values}")
+        _check_coordinates(values)
         q = pin.neutral(self.model)
         q[self._q_index["base_x"]] = x
         q[self._q_index["base_y"]] = y
@@ -233,8 +232,7 @@ class RobotModel:
                 + ", ".join(self.arm_joints)
             )
         values = (x, y, phi, d0, theta1, *joints, wheel_left, wheel_right)
-        if not all(math.isfinite(value) for value in values):
-            raise ConfigurationError(f"non-finite coordinate in {values}")
+        _check_coordinates(values)
         q = pin.neutral(self.model)
         q[self._q_index["base_x"]] = x
         q[self._q_index["base_y"]] = y
@@ -289,6 +287,25 @@ class RobotModel:
             )
 
 
+#: Description parameters of the thesis's arm alone, meaningless with another arm mounted.
+THESIS_ARM_PARAMETERS = frozenset(
+    {"l1", "l2", "l3", "l4", "l5", "link_radius", "torch_tilt", "mast_mass", "link2_mass", "link3_mass",
+     "link4_mass", "joint_velocity_limit", "joint_effort_limit"}
+    | {f"joint{k}_{side}" for k in (2, 3, 4) for side in ("lower", "upper")}
+)  # fmt: skip
+
+
+def _check_coordinates(values: tuple[object, ...]) -> None:
+    """Raise :class:`ConfigurationError` unless every coordinate is a finite real number."""
+    for value in values:
+        if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
+            raise ConfigurationError(
+                f"coordinate {value!r} is not a number; expected a finite float in {values}"
+            )
+        if not math.isfinite(value):
+            raise ConfigurationError(f"non-finite coordinate in {values}")
+
+
 def load_robot(params: Parameters | None = None, *, arm: object = None, **overrides: object) -> RobotModel:
     """Load the wmm robot: render the xacro, validate, and build the Pinocchio models.
 
@@ -312,7 +329,27 @@ def load_robot(params: Parameters | None = None, *, arm: object = None, **overri
         return _load_cached(base)
     from wmm.description.compose import ArmMount
 
-    return _load_mounted(base, arm if isinstance(arm, ArmMount) else ArmMount(str(arm)))
+    mount = arm if isinstance(arm, ArmMount) else ArmMount(str(arm))
+    for name in base.overrides():
+        if name in THESIS_ARM_PARAMETERS:  # xacro would drop them without a word
+            raise ParameterError(
+                name,
+                base[name],
+                "no override with a mounted arm: it describes the thesis's arm only; set the mount "
+                "with ArmMount(xyz=..., rpy=..., torch_tilt=...) (--mount-xyz, --mount-rpy, --torch-tilt)",
+            )
+    # A file's modification time is part of the cache key: an edited arm file loads anew.
+    return _load_mounted(base, mount, _file_stamp(mount.arm))
+
+
+def _file_stamp(arm: str) -> int:
+    """The modification time [ns] of ``arm`` if it names a file, else 0 (a known arm's name)."""
+    import os
+
+    try:
+        return os.stat(arm).st_mtime_ns
+    except OSError:
+        return 0
 
 
 @lru_cache(maxsize=16)
@@ -322,7 +359,8 @@ def _load_cached(params: Parameters) -> RobotModel:
 
 
 @lru_cache(maxsize=16)
-def _load_mounted(params: Parameters, mount: ArmMount) -> RobotModel:
+def _load_mounted(params: Parameters, mount: ArmMount, stamp: int) -> RobotModel:
+    del stamp  # only a cache key
     from wmm.description.compose import compose_urdf, default_mount_xyz
     from wmm.description.load import load_urdf_models
     from wmm.robot.posture import solve_posture, start_target

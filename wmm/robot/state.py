@@ -18,6 +18,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from wmm.exceptions import ConfigurationError
 from wmm.robot.damped import damped_pinv
 from wmm.robot.model import (
     TERRAIN_JOINTS,
@@ -199,7 +200,8 @@ class RobotState:
     def singularity_measure(self) -> float:
         """Smallest singular value of the arm task Jacobian [m]; 0 at the singularity.
 
-        For the thesis's arm it is proportional to |sin theta3| (the denominator of 2.13).
+        For the thesis's arm it vanishes with sin theta3 (the denominator of 2.13), at
+        0.10 to 0.14 times |sin theta3| over the joint ranges.
         """
         return float(np.linalg.svd(self.arm_task()[0], compute_uv=False)[-1])
 
@@ -229,5 +231,17 @@ class RobotState:
         """
         j_arm, j_terrain = self.arm_task()
         inverse, damping = damped_pinv(j_arm, threshold=threshold, max_damping=max_damping)
-        rhs = np.asarray(task_velocity, dtype=float) - j_terrain @ np.asarray(terrain_rates, dtype=float)
+        task = np.asarray(task_velocity, dtype=float)
+        terrain = np.asarray(terrain_rates, dtype=float)
+        if (
+            task.shape != (3,)
+            or terrain.shape != (2,)
+            or not np.isfinite(task).all()
+            or not np.isfinite(terrain).all()
+        ):
+            raise ConfigurationError(
+                f"task_velocity {task_velocity!r} and terrain_rates {terrain_rates!r}: "
+                "expected 3 and 2 finite numbers"
+            )
+        rhs = task - j_terrain @ terrain
         return inverse @ rhs, damping

@@ -39,6 +39,10 @@ class TimedController(Controller):
         """The wrapped controller's parameters."""
         return self.inner.parameters
 
+    def set_control_period(self, period: float) -> None:
+        """Passed on to the wrapped controller."""
+        self.inner.set_control_period(period)
+
     def reset(self, state: RobotState) -> None:
         """Reset the wrapped controller and the timings."""
         self.durations = []

@@ -59,6 +59,7 @@ from wmm.sim.result import SimulationResult
 from wmm.sim.scenario import Scenario
 from wmm.sim.simulator import Stop, check_start
 from wmm.sim.summary import summarize
+from wmm.sim.terrain_feed import TerrainFeed
 
 logger = logging.getLogger(__name__)
 
@@ -150,7 +151,10 @@ class _Experiment:
         self.extra: list[tuple[float, ...]] = []
         self.steps_done = 0
         self.last_v = 0.0
-        self.compensate = scenario.compensation != "off"
+        # The terrain the controller compensates, as the simulator gives it: the true
+        # floor, the tilt-sensor estimate (its own sensor model), or none.
+        self.feed = TerrainFeed(scenario, self.plant)
+        self.feed.reset()
         self._clipped = False
         self._tip = robot.frame_id(TORCH_TIP)
         self._ix, self._iy, self._iyaw = (robot.q_index(n) for n in ("base_x", "base_y", "base_yaw"))
@@ -158,6 +162,7 @@ class _Experiment:
         self._arm = [robot.q_index(n) for n in ARM_JOINTS]
         self._r, self._b = float(robot.params["r"]), float(robot.params["b"])
         self._build_instruments(q0)
+        controller.set_control_period(self.period)
         controller.reset(self.measured)
 
     def _build_instruments(self, q0: np.ndarray) -> None:
@@ -216,10 +221,13 @@ class _Experiment:
         qm = scratch.q.copy()
         qm[self._ix], qm[self._iy] = wx - ox, wy - oy
         self.measured.update(qm, check=False)
-        rates = self.plant.terrain_rates(self.s, self.last_v) if self.compensate else (0.0, 0.0)
+        try:
+            rates, gradient = self.feed.observe(t, self.s, self.last_v, sample=True)
+        except WmmError as error:
+            raise Stop(f"the terrain estimator failed: {error}", t) from None
         self._clipped = reading.clipped
         measured = (reading.e1, reading.e2, z_r - oz, reading.e4, theta1, *joints)
-        return Observation(t, self.measured, ref, rates), measured
+        return Observation(t, self.measured, ref, rates, gradient), measured
 
     def _command(self, observation: Observation) -> Command:
         try:
@@ -280,7 +288,7 @@ class _Experiment:
         a, n = cmd.arm_rates.tolist(), cmd.wheel_rates.tolist()
         velocity = self.plant.velocity(self.q, self.s, cmd.v, cmd.w, (a[0], a[1], a[2]), (n[0], n[1]))
         velocity[self.plant.tz], velocity[self.plant.tp] = terrain
-        self.recorder.record(t, self.true, obs.reference, cmd, velocity)
+        self.recorder.record(t, self.true, obs.reference, cmd, velocity, self.feed.believed_joints)
         duties = [servo.duty for servo in self.servos] or [math.nan] * 5
         saturated = any(servo.saturated for servo in self.servos)
         flags = (1.0 if saturated else 0.0, 1.0 if self._clipped else 0.0)

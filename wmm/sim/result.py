@@ -25,7 +25,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from wmm._atomic import write_text_atomic
+from wmm._atomic import ensure_folder, write_text_atomic
 from wmm.exceptions import WmmError
 
 TIMESERIES = "timeseries.csv"
@@ -162,8 +162,7 @@ class SimulationResult:
         Returns:
             The folder written.
         """
-        folder = Path(directory)
-        folder.mkdir(parents=True, exist_ok=True)
+        folder = ensure_folder(directory)
         names = list(self.columns)
         buffer = io.StringIO()
         buffer.write(",".join(names) + "\n")

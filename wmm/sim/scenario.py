@@ -134,6 +134,10 @@ class Scenario:
             object.__setattr__(self, name, checked)
         for name in ("duration", "control_period", "integration_step", "caster_offset"):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
+        if self.control_period > self.duration:
+            raise ParameterError(
+                "control_period", self.control_period, f"at most the duration, {self.duration} s"
+            )
         ratio = self.control_period / self.integration_step
         if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
             raise ParameterError(

@@ -97,6 +97,7 @@ def simulate(
         q0 = robot.configuration(x=x, y=y, phi=phi, d0=d0, theta1=theta1, arm=scenario.start_joints)
     state = RobotState(robot, q0)
     limits = check_start(scenario, state)
+    controller.set_control_period(scenario.control_period)
     controller.reset(state)
     loop = _Loop(scenario, controller, plant, state, limits, mode, record_every_step)
     try:

@@ -46,7 +46,8 @@ def summarize(columns: Mapping[str, np.ndarray], **extra: object) -> dict[str, o
     ``peak_joint_rate`` [rad/s]; ``max_V_increase`` (the largest rise of the Lyapunov
     function (2.19) between consecutive samples, 0 if it never rises, None for a
     controller without one) and
-    ``max_V_increase_relative`` (the same divided by V before the rise);
+    ``max_V_increase_relative`` (the largest rise relative to V before it, which may
+    be at another sample);
     ``saturation_count`` (samples at which a rate limit bound); ``n_samples``;
     ``duration`` [s]; plus ``extra`` (the simulator adds step counts and the stop reason).
     """
@@ -75,10 +76,10 @@ def summarize(columns: Mapping[str, np.ndarray], **extra: object) -> dict[str, o
         out["max_V_increase"] = None
         out["max_V_increase_relative"] = None
     elif rises.size and np.nanmax(rises) > 0.0:
-        k = int(np.argmax(rises))
+        k = int(np.nanargmax(rises))
         out["max_V_increase"] = float(rises[k])
         before = np.maximum(lyapunov[:-1], np.finfo(float).tiny)
-        out["max_V_increase_relative"] = float(np.max(rises / before))
+        out["max_V_increase_relative"] = float(np.nanmax(rises / before))
     else:
         out["max_V_increase"] = 0.0
         out["max_V_increase_relative"] = 0.0

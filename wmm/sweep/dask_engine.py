@@ -81,7 +81,12 @@ class DaskEngine(Engine):
                 )
                 client = stack.enter_context(distributed.Client(cluster))
             else:
-                client = stack.enter_context(distributed.Client(self.scheduler))
+                try:
+                    client = stack.enter_context(distributed.Client(self.scheduler, timeout="10s"))
+                except OSError as error:
+                    raise ParameterError(
+                        "scheduler", self.scheduler, f"a reachable Dask scheduler ({error})"
+                    ) from None
             futures = client.map(function, list(items), pure=False)
             index_of = {future.key: index for index, future in enumerate(futures)}
             for future in distributed.as_completed(futures):

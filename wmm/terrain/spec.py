@@ -9,8 +9,8 @@ SI units and radians; degrees only in keys ending in ``_deg``. Examples::
     sine:amplitude=0.005;0.001,period=0.5;0.08
     step:height=0.01,at=1.0,width=0.05
     ramp:angle_deg=2,start=0.5,end=2,blend=0.1
-    iso8608:class=A,seed=1,length=10
-    industrial:seed=3,length=20,periodic=true
+    iso8608:class=A,seed=1,length=10          (repeats beyond its length unless periodic=false)
+    industrial:seed=3,length=20
     fourier:L=1,a0=0,a=0.0025;0,b=0;0.001
 
 Keys per kind are in :data:`SPEC_KEYS`.
@@ -176,8 +176,19 @@ def _ramp(values: dict[str, Value]) -> TerrainProfile:
 
 def _iso8608(values: dict[str, Value]) -> TerrainProfile:
     options = {key: values[key] for key in SPEC_KEYS["iso8608"] if key in values}
+    options.setdefault("periodic", True)  # see _PERIODIC_BY_DEFAULT
     road_class = options.pop("class", None)
     return RandomProfile.iso8608(road_class, **options)
+
+
+def _industrial(values: dict[str, Value]) -> TerrainProfile:
+    return RandomProfile.industrial_floor(**{"periodic": True, **values})  # see _PERIODIC_BY_DEFAULT
+
+
+#: Random floors from a spec repeat beyond their length unless ``periodic=false``: a
+#: simulation starts with the caster a caster offset behind s = 0, where a finite
+#: realisation is not defined, and a spec has no other way to say where to start.
+_PERIODIC_BY_DEFAULT = True
 
 
 def _fourier(values: dict[str, Value]) -> TerrainProfile:
@@ -196,6 +207,6 @@ _BUILDERS: dict[str, Callable[[dict[str, Value]], TerrainProfile]] = {
     ),
     "ramp": _ramp,
     "iso8608": _iso8608,
-    "industrial": lambda values: RandomProfile.industrial_floor(**values),
+    "industrial": _industrial,
     "fourier": _fourier,
 }

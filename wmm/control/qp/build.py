@@ -15,7 +15,8 @@ Tasks, each a weighted least-squares residual on a desired velocity:
   the heading, the horizontal rows keep link 4 level and the torch's angle to
   the wall;
 - reach (1 row): ``Pdot_mx = k_l (P_mx* - P_mx)``, the target P_mx* the
-  start's reach on a straight seam and about 0 on a curve (the torch must come
+  reach of the description's level start posture (table 4-1's, 0.44 m) on a straight
+  seam, and 0 on a curve (the torch must come
   abeam the axle there, MODEL.md section 5);
 - regularisation towards the feed-forward (the platform riding along at a
   fixed posture).
@@ -141,7 +142,8 @@ class QPBuilder:
             self._augmented[8, 1] = self._w_heading
         self._G = np.hstack((self._wheel_rows, np.zeros((4, n_arm))))
         self._h = np.full(4, self._wheel_limit if math.isfinite(self._wheel_limit) else 1e30)
-        self._h.flags.writeable = False  # daqp reads G itself, and needs it writeable
+        # Shared by every problem this builder makes, so read-only; daqp gets a copy.
+        self._G.flags.writeable = self._h.flags.writeable = False
         self._zero_arm = (0.0,) * n_arm  # the regularisation's targets of the arm rates
         self.errors: tuple[float, float, float, float, float, float] = (math.nan,) * 6
 

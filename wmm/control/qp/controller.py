@@ -20,8 +20,9 @@ class QPController(Controller):
 
     Args:
         settings: gains, weights, limits and the solver's name.
-        control_period: how long each command is held [s]; the simulator sets it
-            from the scenario when it differs.
+        control_period: how long each command is held [s]; :func:`~wmm.sim.simulate`
+            and the emulated experiment set it from their period
+            (:meth:`set_control_period`).
     """
 
     name = "qp"
@@ -36,6 +37,10 @@ class QPController(Controller):
     def parameters(self) -> Mapping[str, object]:
         """Settings and period, for a result's metadata."""
         return {**self.settings.as_dict(), "control_period": self.control_period}
+
+    def set_control_period(self, period: float) -> None:
+        """Hold commands for ``period`` [s] from the next :meth:`reset` on."""
+        self.control_period = check_positive("control_period", period)
 
     def reset(self, state: RobotState) -> None:
         """Bind the builder to ``state`` and a fresh solver."""

@@ -31,10 +31,10 @@ class QPSettings:
         regularisation: weight pulling (v, w, arm rates) towards the feed-forward
             (the platform riding along at a fixed posture) [s^2/m^2, s^2/rad^2].
         straight_curvature: below this seam curvature the reach target P_mx* is the
-            start's reach, above it 0 [1/m]. On an arc the torch can be on the seam
-            with zero heading error only abeam the axle (MODEL.md section 5): any
-            other target leaves a steady error (1.3 mm of reach left 2 mm of error
-            on the 150 mm arc).
+            reach of the description's level start posture (0.44 m), above it 0 [1/m].
+            On an arc the torch can be on the seam with zero heading error only abeam
+            the axle (MODEL.md section 5): any other target leaves a steady error
+            (1.3 mm of reach left 2 mm of error on the 150 mm arc).
         retract_heading: the heading error at which the reach target falls to 0 [rad],
             or None (the target ignores the heading): the lever-arm-aware mode.
         wheel_limits: bound the wheel rates by the description's wheel_velocity_limit.
@@ -101,10 +101,10 @@ class QPSettings:
         set inside the QP by the wheel and joint limits, never clipped after it.
         Stronger reach and position feedback (8 and 15 1/s), with the reach weighted
         lightly (0.01) so that retracting barely moves the torch, make the manoeuvre
-        quick: over the thesis's range of starts (0 to 20 mm, 0 to 0.3 rad) the torch
-        leaves its initial error by at most 3 mm on the straight seam and 10 mm on the
-        arc, and settles in 2.3 to 5.5 s (the thesis's law: up to 47 and 267 mm, 34 and
-        26 s).
+        quick: from table 4-1's start it settles in 4.8 s on the straight seam and 3.2 s
+        on the arc (the thesis's law: 32 and 26 s), and over the thesis's range of starts
+        (0 to 20 mm, 0 to 0.3 rad) its excursion is at most 0.22 (straight) and 0.035
+        (arc) of the thesis's law's, settling at least 4.3 and 6.9 times faster.
 
         Args:
             **changes: fields to change from the mode's values.

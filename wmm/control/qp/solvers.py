@@ -74,7 +74,7 @@ class DaqpSolver(QPSolver):
 
         self._daqp = daqp
         self._buffers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-        self._bounds_of: tuple[int, int, int] | None = None
+        self._bounds_of: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def _solve(self, problem: QPProblem) -> QPSolution:
         n, m = problem.n, problem.h.shape[0]
@@ -83,19 +83,21 @@ class DaqpSolver(QPSolver):
             self._buffers = (np.empty(n + m), np.full(n + m, -np.inf), np.zeros(n + m, dtype=np.int32))
             self._bounds_of = None
         upper, lower, sense = self._buffers
-        if self._bounds_of != (id(problem.ub), id(problem.lb), id(problem.h)):
+        last = self._bounds_of
+        if last is None or not (last[0] is problem.ub and last[1] is problem.lb and last[2] is problem.h):
             upper[:n] = problem.ub
             upper[n:] = problem.h
             lower[:n] = problem.lb
-            # Read-only bounds (the builder's shared ones) cannot change under us.
-            frozen = not (
-                problem.ub.flags.writeable or problem.lb.flags.writeable or problem.h.flags.writeable
-            )
-            self._bounds_of = (id(problem.ub), id(problem.lb), id(problem.h)) if frozen else None
-        # daqp misreads arrays that are not C-contiguous (a view gave "nonconvex").
+            # Read-only bounds (the builder's shared ones) cannot change under us; holding
+            # them (not their ids, which a new array may reuse) makes the check sound.
+            writeable = problem.ub.flags.writeable or problem.lb.flags.writeable or problem.h.flags.writeable
+            self._bounds_of = None if writeable else (problem.ub, problem.lb, problem.h)
+        # daqp misreads arrays that are not C-contiguous (a view gave "nonconvex"), and
+        # needs them writeable (the builder's shared G is not): contiguous copies then.
         hessian, gradient = np.ascontiguousarray(problem.P), np.ascontiguousarray(problem.q)
+        rows = problem.G if problem.G.flags.writeable else problem.G.copy()
         x, _, flag, info = self._daqp.solve(
-            hessian, gradient, np.ascontiguousarray(problem.G), upper, lower, sense
+            hessian, gradient, np.ascontiguousarray(rows), upper, lower, sense
         )
         status = _DAQP_STATUS.get(int(flag), f"exit flag {flag}")
         found = status.startswith("optimal")
@@ -226,9 +228,11 @@ class QpsolversSolver(QPSolver):
         self._options = options
 
     def _solve(self, problem: QPProblem) -> QPSolution:
+        copy = np.array  # writeable copies: daqp behind qpsolvers refuses read-only arrays
         qp = self._qpsolvers.Problem(
-            problem.P, problem.q, problem.G, problem.h, None, None, problem.lb, problem.ub
-        )
+            copy(problem.P), copy(problem.q), copy(problem.G), copy(problem.h), None, None,
+            copy(problem.lb), copy(problem.ub),
+        )  # fmt: skip
         with warnings.catch_warnings():
             # wmm's problems are small and dense: converting them is expected, not news.
             warnings.filterwarnings("ignore", message="Converted matrix")
