@@ -221,3 +221,24 @@ def test_simulate_terrain_with_estimated_compensation_records_the_estimate(tmp_p
     metadata = json.loads((out / "summary.json").read_text())["metadata"]
     assert metadata["compensation"] == "estimated" and metadata["floor_behind"] == "known"
     assert "sine" in metadata["terrain"].lower()
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["simulate", "straight", "--duration", "0.1", "--out", "{file}/sub"],
+        ["simulate", "straight", "--duration", "0.1", "--out", "{dir}/ok", "--html", "{dir}"],
+        ["compare", "--scenarios", "straight", "--duration", "0.1", "--out", "{file}"],
+        ["sweep", "convergence", "--batch", "--positions", "0:0.01:2", "--headings", "0:0.1:2",
+         "--duration", "0.5", "--out", "{file}/x", "--engine", "serial"],
+        ["export-urdf", "-o", "{file}/wmm.urdf"],
+    ],
+)  # fmt: skip
+def test_an_unwritable_output_is_one_line_before_any_work(argv, tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    args = [a.format(file=blocker, dir=tmp_path) for a in argv]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "error" in err[0]
+    assert not (tmp_path / "ok" / "timeseries.csv").exists()  # nothing half written
