@@ -57,7 +57,7 @@ from wmm.sim.plant import Plant
 from wmm.sim.recorder import Recorder, ReferenceTable
 from wmm.sim.result import SimulationResult
 from wmm.sim.scenario import Scenario
-from wmm.sim.simulator import Stop, check_start
+from wmm.sim.simulator import Stop, check_start, check_state
 from wmm.sim.summary import summarize
 from wmm.sim.terrain_feed import TerrainFeed
 
@@ -295,12 +295,7 @@ class _Experiment:
         self.extra.append((*measured, *commanded, *sensed, *duties, *flags))
 
     def _check_state(self, q: np.ndarray, t: float) -> None:
-        values = q.tolist()
-        if not math.isfinite(math.fsum(values)):
-            raise Stop("the configuration is not finite", t)
-        for index, name, lower, upper in self.limits:
-            if not lower <= values[index] <= upper:
-                raise Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
+        check_state(q, t, self.limits)
 
     def run(self) -> None:
         for k in range(self.n):

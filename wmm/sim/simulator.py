@@ -109,6 +109,20 @@ def simulate(
     return loop.result(stopped=None)
 
 
+def check_state(q: np.ndarray, t: float, limits: list[tuple[int, str, float, float]]) -> None:
+    """Stop a run whose configuration is not finite or whose arm left ``limits`` (of :func:`check_start`).
+
+    Raises:
+        Stop: with the reason and the time t [s].
+    """
+    values = q.tolist()
+    if not math.isfinite(math.fsum(values)):
+        raise Stop("the configuration is not finite", t)
+    for index, name, lower, upper in limits:
+        if not lower <= values[index] <= upper:
+            raise Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
+
+
 def check_start(scenario: Scenario, state: RobotState) -> list[tuple[int, str, float, float]]:
     """Check the start against the joint limits and the arm's reach; return the limits.
 
@@ -197,12 +211,7 @@ class _Loop:
         return cmd
 
     def _check_state(self, q: np.ndarray, t: float) -> None:
-        values = q.tolist()
-        if not math.isfinite(math.fsum(values)):
-            raise Stop("the configuration is not finite", t)
-        for index, name, lower, upper in self.limits:
-            if not lower <= values[index] <= upper:
-                raise Stop(f"{name} = {values[index]:.4f} rad left its limits [{lower:.4f}, {upper:.4f}]", t)
+        check_state(q, t, self.limits)
 
     def _record(self, j: int, cmd: Command, q: np.ndarray, s: float) -> None:
         terrain = self.plant.terrain_rates(s, cmd.v)
