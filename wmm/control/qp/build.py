@@ -292,8 +292,8 @@ class QPBuilder:
             -w_e * turn,
             *self._zero_arm,
         )
-        a_t = augmented[:, :n].T
-        hessian, gradient = a_t @ augmented[:, :n], a_t @ augmented[:, n]
+        gram = augmented.T @ augmented  # [A | -d]^T [A | -d]: P top-left, q in the last column
+        hessian, gradient = gram[:n, :n].copy(), gram[:n, n].copy()
         lower, upper = self._bounds(q)
         return QPProblem(hessian, gradient, self._G, self._h, lower, upper, self.variables)
 

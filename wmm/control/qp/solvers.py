@@ -75,6 +75,8 @@ class DaqpSolver(QPSolver):
         self._daqp = daqp
         self._buffers: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._bounds_of: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._rows_of: np.ndarray | None = None
+        self._rows = np.empty((0, 0))
 
     def _solve(self, problem: QPProblem) -> QPSolution:
         n, m = problem.n, problem.h.shape[0]
@@ -95,10 +97,14 @@ class DaqpSolver(QPSolver):
         # daqp misreads arrays that are not C-contiguous (a view gave "nonconvex"), and
         # needs them writeable (the builder's shared G is not): contiguous copies then.
         hessian, gradient = np.ascontiguousarray(problem.P), np.ascontiguousarray(problem.q)
-        rows = problem.G if problem.G.flags.writeable else problem.G.copy()
-        x, _, flag, info = self._daqp.solve(
-            hessian, gradient, np.ascontiguousarray(rows), upper, lower, sense
-        )
+        if problem.G.flags.writeable:
+            rows = np.ascontiguousarray(problem.G)
+        elif self._rows_of is problem.G:  # the builder's shared, read-only G: copied once
+            rows = self._rows
+        else:
+            self._rows_of, self._rows = problem.G, np.array(problem.G)
+            rows = self._rows
+        x, _, flag, info = self._daqp.solve(hessian, gradient, rows, upper, lower, sense)
         status = _DAQP_STATUS.get(int(flag), f"exit flag {flag}")
         found = status.startswith("optimal")
         return QPSolution(self.name, status, found, x if found else None, int(info["iterations"]))  # x is new
