@@ -284,10 +284,8 @@ class _Experiment:
     def _record(self, k: int, cmd: Command, obs: Observation, measured: tuple[float, ...],
                 commanded: list[float], sensed: list[float]) -> None:  # fmt: skip
         t = k * self.period
-        terrain = self.plant.terrain_rates(self.s, cmd.v)
         a, n = cmd.arm_rates.tolist(), cmd.wheel_rates.tolist()
         velocity = self.plant.velocity(self.q, self.s, cmd.v, cmd.w, (a[0], a[1], a[2]), (n[0], n[1]))
-        velocity[self.plant.tz], velocity[self.plant.tp] = terrain
         self.recorder.record(t, self.true, obs.reference, cmd, velocity, self.feed.believed_joints)
         duties = [servo.duty for servo in self.servos] or [math.nan] * 5
         saturated = any(servo.saturated for servo in self.servos)

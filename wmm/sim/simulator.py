@@ -214,9 +214,7 @@ class _Loop:
         check_state(q, t, self.limits)
 
     def _record(self, j: int, cmd: Command, q: np.ndarray, s: float) -> None:
-        terrain = self.plant.terrain_rates(s, cmd.v)
-        velocity = self.plant.velocity(q, s, cmd.v, cmd.w, cmd.arm_rates, cmd.wheel_rates)
-        velocity[self.plant.tz], velocity[self.plant.tp] = terrain
+        velocity = self.plant.velocity(q, s, cmd.v, cmd.w, cmd.arm_rates, cmd.wheel_rates)  # floor included
         self.recorder.record(
             j * self.grid_dt, self.state, self.refs[j], cmd, velocity, self.terrain_feed.believed_joints
         )
