@@ -41,3 +41,18 @@ class FloorEstimate:
     tilt_bias: float
     missing: tuple[str, ...] = ()
     rejected: tuple[str, ...] = ()
+
+
+_new = object.__new__
+
+
+def trusted_estimate(**fields: object) -> FloorEstimate:
+    """A :class:`FloorEstimate` of fields the observer computed (all of them, by name).
+
+    The same record as ``FloorEstimate(**fields)``, built without the frozen
+    dataclass's field-by-field ``object.__setattr__`` (a third of the cost of an
+    observer's estimate): the instance's dictionary is filled at once.
+    """
+    estimate = _new(FloorEstimate)
+    estimate.__dict__.update(fields)
+    return estimate

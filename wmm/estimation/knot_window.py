@@ -22,8 +22,11 @@ import numpy as np
 from wmm.exceptions import ParameterError, check_positive
 from wmm.terrain.profile import FloatArray
 
+#: The weights of the four knots ``i - 1 .. i + 2`` of a point in interval i.
+Weights = tuple[float, float, float, float]
 
-def basis(t: float, order: int) -> tuple[float, float, float, float]:
+
+def basis(t: float, order: int) -> Weights:
     """Weights of the knots ``i - 1 .. i + 2`` at ``t`` in [0, 1) of interval i, per unit spacing.
 
     Args:
@@ -46,6 +49,23 @@ def basis(t: float, order: int) -> tuple[float, float, float, float]:
     if order == 2:
         return (u, 3.0 * t - 2.0, 1.0 - 3.0 * t, t)
     raise ParameterError("order", order, "0, 1 or 2")
+
+
+def bases(t: float) -> tuple[Weights, Weights, Weights]:
+    """The weights of :func:`basis` of orders 0, 1 and 2 at ``t`` at once (the same arithmetic)."""
+    u = 1.0 - t
+    t2 = t * t
+    t3 = t2 * t
+    return (
+        (
+            u * u * u / 6.0,
+            (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0,
+            (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0,
+            t3 / 6.0,
+        ),
+        (-0.5 * u * u, 1.5 * t2 - 2.0 * t, -1.5 * t2 + t + 0.5, 0.5 * t2),
+        (u, 3.0 * t - 2.0, 1.0 - 3.0 * t, t),
+    )
 
 
 class KnotWindow:

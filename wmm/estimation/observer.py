@@ -55,22 +55,19 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Sequence
 
 import numpy as np
 
-from wmm.estimation.floor_estimate import SENSORS, FloorEstimate
-from wmm.estimation.knot_window import KnotWindow, basis
+from wmm.estimation.floor_estimate import SENSORS, FloorEstimate, trusted_estimate
+from wmm.estimation.knot_window import KnotWindow, Weights, bases, basis
 from wmm.estimation.observer_settings import ObserverSettings
 from wmm.estimation.small_inverse import inverse
+from wmm.estimation.sparse_update import RowShape, SparseUpdate, read_along
 from wmm.exceptions import ParameterError, check_nonnegative, check_positive
 from wmm.sensors.imu import GRAVITY, ImuReading
 
-Weights = tuple[float, float, float, float]
-Row = Sequence[float]
 
-
-def _dot(weights: Row, values: list[float], i: int) -> float:
+def _dot(weights: Weights, values: list[float], i: int) -> float:
     """Weights of the knots i - 1 .. i + 2 times their values."""
     return (
         weights[0] * values[i - 1]
@@ -93,6 +90,11 @@ class TerrainObserver:
 
     Call :meth:`start` with the start's one fact (the torch's height), then
     :meth:`step` once per control period.
+
+    The state and its covariance are kept side by side in one array,
+    ``[P | x]``: a reading's row ``h`` then gives ``h P`` and ``h x`` in one
+    product, and one rank-m product updates both (the cost of a step is the
+    number of numpy calls, not their arithmetic).
     """
 
     def __init__(self, settings: ObserverSettings | None = None) -> None:
@@ -104,25 +106,15 @@ class TerrainObserver:
         self.knots = n = self.window.count
         self.size = n + 3
         self._biases = (n, n + 1, n + 2)  # tilt [rad], gyro [rad/s], accelerometer [m/s^2]
-        self._forward, self._backward = self._slide_matrices()
         self._new_knot_variance = figures.slope_walk**2 * figures.knot_spacing**3
         self._max_latency = max(figures.tilt_latency, figures.height_latency)
-        self._H = np.zeros((3, self.size))
-        self._G = np.zeros((2, self.size))
+        self._variances = (figures.tilt_variance, figures.gyro_variance, figures.accel_variance)
+        self._gate2 = figures.gate**2
+        self._sparse = SparseUpdate(self.size)
+        self._A = self._sparse.array(self.size)  # [[P, x], [0, -1]]
+        self.P = self._A[: self.size, : self.size]  # views: always updated in place
+        self.x = self._A[: self.size, self.size]
         self.reset()
-
-    def _slide_matrices(self) -> tuple[np.ndarray, np.ndarray]:
-        """X' = A x when the window slides one knot forward / back (new knot extrapolated)."""
-        n = self.knots
-        forward = np.eye(self.size, k=1)
-        backward = np.eye(self.size, k=-1)
-        forward[n - 1, :] = backward[0, :] = 0.0
-        forward[n - 1, n - 1], forward[n - 1, n - 2] = 2.0, -1.0
-        backward[0, 0], backward[0, 1] = 2.0, -1.0
-        for j in range(n, self.size):
-            forward[j, :] = backward[j, :] = 0.0
-            forward[j, j] = backward[j, j] = 1.0
-        return forward, backward
 
     def reset(self) -> None:
         """Back to the start, the floor unknown: the prior of the module's docstring."""
@@ -133,7 +125,7 @@ class TerrainObserver:
         near = np.minimum(np.abs(x)[:, None], np.abs(x)[None, :])
         far = np.maximum(np.abs(x)[:, None], np.abs(x)[None, :])
         walk = np.where(same_side, near**2 * (3.0 * far - near) / 6.0, 0.0)  # integrated Wiener process
-        self.P = np.zeros((self.size, self.size))
+        self._A[:] = self._sparse.array(self.size)
         self.P[: self.knots, : self.knots] = (
             figures.initial_height_std**2
             + figures.initial_slope_std**2 * np.outer(x, x)
@@ -143,11 +135,13 @@ class TerrainObserver:
             self._biases, (figures.tilt_bias_std, figures.gyro_bias_std, figures.accel_bias_std), strict=True
         ):
             self.P[index, index] = std**2
-        self.x = np.zeros(self.size)
         self.s = 0.0  # [m]
         self.time = 0.0  # [s]
         self.speed = 0.0  # [m/s], the mean over the last step (the platform starts at rest)
         self._past: deque[tuple[float, float]] = deque([(0.0, 0.0)])  # (time [s], travel [m])
+        self._inside = self._no_slide_bounds()
+        self._axle = self._locate(0.0)  # (interval, place in it) of the axle and the caster
+        self._caster = self._locate(-self.caster_offset)
         self._last_height = 0.0  # time of the last torch height reading [s]
         self.rejections = dict.fromkeys(SENSORS, 0)
         self.dropouts = dict.fromkeys(SENSORS, 0)
@@ -166,10 +160,12 @@ class TerrainObserver:
 
     def travel_at(self, time: float) -> float:
         """The travel [m] at a past ``time`` [s], interpolated in the kept odometry."""
-        later_t, later_s = self._past[-1]
+        past = self._past
+        later_t, later_s = past[-1]
         if time >= later_t:
             return later_s
-        for earlier_t, earlier_s in reversed(self._past):
+        for index in range(len(past) - 2, -1, -1):
+            earlier_t, earlier_s = past[index]
             if earlier_t <= time:
                 return earlier_s + (later_s - earlier_s) * (time - earlier_t) / (later_t - earlier_t)
             later_t, later_s = earlier_t, earlier_s
@@ -211,18 +207,24 @@ class TerrainObserver:
             self.speed = mean_speed
             self.time += dt
             self.s += ds
-            self._past.append((self.time, self.s))
-            while len(self._past) > 2 and self._past[1][0] < self.time - self._max_latency - dt:
-                self._past.popleft()
-            self._slide()
+            past = self._past
+            past.append((self.time, self.s))
+            while len(past) > 2 and past[1][0] < self.time - self._max_latency - dt:
+                past.popleft()
+            if not self._inside[0] <= self.s < self._inside[1] and self.window.shifts_needed(self.s):
+                self._slide()
+        self._axle = self._locate(self.s)
+        self._caster = self._locate(self.s - self.caster_offset)
         missing: list[str] = []
         rejected: list[str] = []
-        self._update_platform(tilt, imu, acceleration, missing, rejected)
+        *at, moments = self._update_platform(tilt, imu, acceleration, missing, rejected)
         if _usable(torch_height):
             s_height = self.travel_at(self.time - self.settings.height_latency)
             variance = self.settings.height_variance
             self._last_height = self.time
-            if not self._update_height(float(torch_height), torch_in_platform, s_height, variance):  # type: ignore[arg-type]
+            if self._update_height(float(torch_height), torch_in_platform, s_height, variance):  # type: ignore[arg-type]
+                moments = None  # the covariance moved again
+            else:
                 rejected.append("height")
         elif (
             self.settings.height_noise_std > 0.0
@@ -233,28 +235,45 @@ class TerrainObserver:
             self.dropouts[name] += 1
         for name in rejected:
             self.rejections[name] += 1
-        return self.estimate(tuple(missing), tuple(rejected))
+        return self._estimate(tuple(missing), tuple(rejected), at, moments)  # type: ignore[arg-type]
 
     def _slide(self) -> None:
+        """Slide the window to the travel: shift the state and its covariance, extrapolate the new knot."""
         shifts = self.window.shifts_needed(self.s)
+        A, P, n = self._A, self.P, self.knots
         for _ in range(abs(shifts)):
-            move = self._forward if shifts > 0 else self._backward
-            self.x = move @ self.x
-            self.P = move @ self.P @ move.T
-            end = self.knots - 1 if shifts > 0 else 0
-            self.P[end, end] += self._new_knot_variance
-            self.P = 0.5 * (self.P + self.P.T)
+            if shifts > 0:  # knot k takes knot k + 1; the new last one is extrapolated
+                new, end = 2.0 * A[n - 1] - A[n - 2], n - 1
+                A[: n - 1] = A[1:n]
+                A[end] = new
+                new = 2.0 * P[:, n - 1] - P[:, n - 2]
+                P[:, : n - 1] = P[:, 1:n]
+                P[:, end] = new
+            else:
+                new, end = 2.0 * A[0] - A[1], 0
+                A[1:n] = A[: n - 1]
+                A[end] = new
+                new = 2.0 * P[:, 0] - P[:, 1]
+                P[:, 1:n] = P[:, : n - 1]
+                P[:, end] = new
+            P[end, end] += self._new_knot_variance
+            P[:] = 0.5 * (P + P.T)
             self.window.first += self.window.spacing if shifts > 0 else -self.window.spacing
+        self._inside = self._no_slide_bounds()
+
+    def _no_slide_bounds(self) -> tuple[float, float]:
+        """Travels [m] well inside which the window needs no slide (at the edges, ask the window)."""
+        window, edge = self.window, 1e-9 * self.window.spacing
+        back = window.first + window.spacing + window.behind  # below: the caster's knots fall out
+        ahead = window.first + (window.count - window.ahead_knots + 1) * window.spacing
+        return back + edge, ahead - edge
 
     def _locate(self, x: float) -> tuple[int, float]:
-        i, t = self.window.interval(x)
+        position = (x - self.window.first) / self.window.spacing
+        i = math.floor(position)
         if not 1 <= i <= self.knots - 3:
             raise ParameterError("x", x, "a point within the observer's knot window (travel too far back)")
-        return i, t
-
-    def _weights(self, x: float, order: int) -> tuple[int, Weights]:
-        i, t = self._locate(x)
-        return i, basis(t, order)
+        return i, position - i
 
     def _update_platform(
         self,
@@ -263,92 +282,150 @@ class TerrainObserver:
         acceleration: float,
         missing: list[str],
         rejected: list[str],
-    ) -> None:
-        """Fuse the tilt, the gyro and the accelerometer in one update (rows of H)."""
+    ) -> tuple[Weights, Weights, Weights, Weights, tuple[float, float, float] | None]:
+        """Fuse the tilt, the gyro and the accelerometer in one update.
+
+        Each reading is one row over the state, nonzero only on the four knots
+        about the axle, the four about the caster and its bias. Two more rows,
+        the height at the axle and the chord slope over c, ride along, so that
+        the estimate's covariance comes out of the same products.
+
+        Returns:
+            The weights of height and slope at the axle and at the caster, and the
+            updated (var d0, cov(d0, chord slope), var chord slope), or None if no
+            reading was fused.
+        """
         figures, c, spacing = self.settings, self.caster_offset, self.window.spacing
         values = self.x.tolist()
         b_tilt, b_gyro, b_accel = self._biases
-        s_tilt = self.travel_at(self.time - figures.tilt_latency) if _usable(tilt) else self.s
-        il, wl = self._weights(s_tilt, 0)
-        jl, wlc = self._weights(s_tilt - c, 0)
-        u = (_dot(wl, values, il) - _dot(wlc, values, jl)) / c
-        factor = 1.0 / (1.0 + u * u)
-        pitch = -math.atan(u)
-        H = self._H
-        H.fill(0.0)
-        rows: list[tuple[float, float, int, str]] = []  # (residual, variance, row of H, sensor)
-        if not _usable(tilt):
+        i1, t1 = self._axle
+        j1, tc = self._caster
+        w0, w1, w2 = bases(t1)
+        wc0, wc1, _ = bases(tc)
+        axle, caster = i1 - 1, j1 - 1
+        h_axle, h_caster = _dot(w0, values, i1), _dot(wc0, values, j1)
+        # the rows read along: the height at the axle, the chord slope over c
+        shapes: list[RowShape] = [((axle,), -1), ((axle, caster), -1)]
+        weights = [
+            *w0,
+            w0[0] / c,
+            w0[1] / c,
+            w0[2] / c,
+            w0[3] / c,
+            -wc0[0] / c,
+            -wc0[1] / c,
+            -wc0[2] / c,
+            -wc0[3] / c,
+        ]
+        names: list[str] = []
+        residuals: list[float] = []
+        variances: list[float] = []
+        if tilt is None or not math.isfinite(tilt):
             missing.append("tilt")
-        elif abs(tilt) >= figures.tilt_range:  # type: ignore[arg-type]
+        elif abs(tilt) >= figures.tilt_range:
             rejected.append("tilt")
         else:
-            k = len(rows)
-            scale = -factor / c
-            H[k, il - 1 : il + 3] = [scale * w for w in wl]
-            H[k, jl - 1 : jl + 3] = [-scale * w for w in wlc]
-            H[k, b_tilt] = 1.0
-            rows.append((tilt - pitch - values[b_tilt], figures.tilt_variance, k, "tilt"))  # type: ignore[operator]
-        # the platform's pitch at the axle now (not a tilt latency back), for the IMU
-        i1, t1 = self._locate(self.s)
-        j1, tc = self._locate(self.s - c)
-        w0, w1, wc0, wc1 = basis(t1, 0), basis(t1, 1), basis(tc, 0), basis(tc, 1)
-        u_now = (_dot(w0, values, i1) - _dot(wc0, values, j1)) / c
+            # the pitch a tilt latency back
+            s_tilt = self.travel_at(self.time - figures.tilt_latency)
+            il, tl = self._locate(s_tilt)
+            jl, tlc = self._locate(s_tilt - c)
+            wl, wlc = basis(tl, 0), basis(tlc, 0)
+            chord = _dot(wl, values, il) - _dot(wlc, values, jl)
+            u = chord / c
+            k = -1.0 / (1.0 + u * u) / c
+            residual = tilt + math.atan(u) - values[b_tilt]
+            weights += (
+                k * wl[0],
+                k * wl[1],
+                k * wl[2],
+                k * wl[3],
+                -k * wlc[0],
+                -k * wlc[1],
+                -k * wlc[2],
+                -k * wlc[3],
+            )
+            weights.append(residual + k * chord + values[b_tilt])  # e = r + h x
+            shapes.append(((il - 1, jl - 1), b_tilt))
+            names.append("tilt")
+            residuals.append(residual)
+            variances.append(self._variances[0])
+        u_now = (h_axle - h_caster) / c
         factor_now = 1.0 / (1.0 + u_now * u_now)
-        pitch_now = -math.atan(u_now)
-        gyro = None if imu is None else imu.pitch_rate
-        if not _usable(gyro):
+        gyro = math.nan if imu is None else imu.pitch_rate
+        if not math.isfinite(gyro):
             missing.append("gyro")
-        elif abs(gyro) >= figures.gyro_range:  # type: ignore[arg-type]
+        elif abs(gyro) >= figures.gyro_range:
             rejected.append("gyro")
         else:
-            k = len(rows)
-            scale = -self.speed * factor_now / (c * spacing)
-            H[k, i1 - 1 : i1 + 3] = [scale * w for w in w1]
-            H[k, j1 - 1 : j1 + 3] = [-scale * w for w in wc1]
-            H[k, b_gyro] = 1.0
-            predicted = scale * (_dot(w1, values, i1) - _dot(wc1, values, j1)) + values[b_gyro]
-            rows.append((gyro - predicted, figures.gyro_variance, k, "gyro"))
-        if imu is None or not (_usable(imu.force_x) and _usable(imu.force_z)):
+            k = -self.speed * factor_now / (c * spacing)
+            weights += (
+                k * w1[0],
+                k * w1[1],
+                k * w1[2],
+                k * w1[3],
+                -k * wc1[0],
+                -k * wc1[1],
+                -k * wc1[2],
+                -k * wc1[3],
+            )
+            weights.append(gyro)  # e = r + h x: the reading itself, the row being linear
+            shapes.append(((axle, caster), b_gyro))
+            names.append("gyro")
+            predicted = k * (_dot(w1, values, i1) - _dot(wc1, values, j1)) + values[b_gyro]
+            residuals.append(gyro - predicted)
+            variances.append(self._variances[1])
+        if imu is None or not (math.isfinite(imu.force_x) and math.isfinite(imu.force_z)):
             missing.append("accel")
         elif max(abs(imu.force_x), abs(imu.force_z)) >= figures.accel_range:
             rejected.append("accel")
         else:
             # f_z = a sin(theta1) + (d0ddot + g) cos(theta1) + b, d0ddot = f'' v^2 + f' a
-            w2 = basis(t1, 2)
-            k = len(rows)
             v2, a = self.speed * self.speed / spacing**2, acceleration / spacing
-            curvature = [v2 * p + a * q for p, q in zip(w2, w1, strict=True)]
-            up = _dot(curvature, values, i1) + GRAVITY
-            sin_p, cos_p = math.sin(pitch_now), math.cos(pitch_now)
-            per_u = -(acceleration * cos_p - up * sin_p) * factor_now / c  # d f_z / du, over c
-            H[k, i1 - 1 : i1 + 3] = [cos_p * p + per_u * q for p, q in zip(curvature, w0, strict=True)]
-            H[k, j1 - 1 : j1 + 3] = [-per_u * q for q in wc0]
-            H[k, b_accel] = 1.0
-            predicted = acceleration * sin_p + up * cos_p + values[b_accel]
-            rows.append((imu.force_z - predicted, figures.accel_variance, k, "accel"))
-        while rows:
-            m = len(rows)
-            Hm = (
-                H[:m]
-                if all(row[2] == index for index, row in enumerate(rows))
-                else H[[row[2] for row in rows]]
+            curvature = (
+                v2 * w2[0] + a * w1[0],
+                v2 * w2[1] + a * w1[1],
+                v2 * w2[2] + a * w1[2],
+                v2 * w2[3] + a * w1[3],
             )
-            PHt = self.P @ Hm.T
-            S = (Hm @ PHt).tolist()
-            gate = figures.gate**2
-            refused = [
-                index for index, row in enumerate(rows) if row[0] ** 2 > gate * (S[index][index] + row[1])
-            ]
-            if not refused:
-                for index, row in enumerate(rows):
-                    S[index][index] += row[1]
-                gain = PHt @ np.array(inverse(S))
-                self.x += gain @ np.array([row[0] for row in rows])
-                self.P -= gain @ PHt.T
-                return
-            for index in reversed(refused):
-                rejected.append(rows[index][3])
-                del rows[index]
+            up = _dot(curvature, values, i1) + GRAVITY
+            pitch_now = -math.atan(u_now)
+            sin_p, cos_p = math.sin(pitch_now), math.cos(pitch_now)
+            k = -(acceleration * cos_p - up * sin_p) * factor_now / c  # d f_z / du, over c
+            weights += (
+                cos_p * curvature[0] + k * w0[0],
+                cos_p * curvature[1] + k * w0[1],
+                cos_p * curvature[2] + k * w0[2],
+                cos_p * curvature[3] + k * w0[3],
+                -k * wc0[0],
+                -k * wc0[1],
+                -k * wc0[2],
+                -k * wc0[3],
+            )
+            residual = imu.force_z - (acceleration * sin_p + up * cos_p + values[b_accel])
+            weights.append(residual + cos_p * (up - GRAVITY) + k * (h_axle - h_caster) + values[b_accel])
+            shapes.append(((axle, caster), b_accel))
+            names.append("accel")
+            residuals.append(residual)
+            variances.append(self._variances[2])
+        moments = None
+        while names:
+            m = len(names)
+            layout, T = self._sparse.moments(self._A, tuple(shapes), weights, m)
+            gate2 = self._gate2
+            refused = [k for k in range(m) if residuals[k] ** 2 > gate2 * (T[2 + k][2 + k] + variances[k])]
+            if refused:  # drop them and build the rows again
+                for k in reversed(refused):
+                    rejected.append(names.pop(k))
+                    del residuals[k], variances[k], shapes[2 + k], weights[12 + 9 * k : 21 + 9 * k]
+                continue
+            S = [T[2 + k][2:] for k in range(m)]
+            for k in range(m):
+                S[k][k] += variances[k]
+            S_inv = inverse(S)
+            self._sparse.apply(self._A, layout, S_inv)
+            moments = read_along(T, S_inv)
+            break
+        return w0, w1, wc0, wc1, moments
 
     def _update_height(
         self, height: float, torch_in_platform: tuple[float, float], s_at: float, variance: float
@@ -359,43 +436,69 @@ class TerrainObserver:
         if not (self.window.covers(s_at) and self.window.covers(s_at - c)):
             return False
         values = self.x.tolist()
-        i, w = self._weights(s_at, 0)
-        j, wc = self._weights(s_at - c, 0)
+        i, t = self._locate(s_at)
+        j, tc = self._locate(s_at - c)
+        w, wc = basis(t, 0), basis(tc, 0)
         u = (_dot(w, values, i) - _dot(wc, values, j)) / c
         pitch = -math.atan(u)
         sin_p, cos_p = math.sin(pitch), math.cos(pitch)
         scale = (p_x * cos_p + p_z * sin_p) / ((1.0 + u * u) * c)  # d(height)/du / c
-        h = np.zeros(self.size)
+        h = [0.0] * self.size
         h[j - 1 : j + 3] = [-scale * weight for weight in wc]
         h[i - 1 : i + 3] = [(1.0 + scale) * weight for weight in w]
         residual = height - (_dot(w, values, i) - p_x * sin_p + p_z * cos_p)
-        ph = self.P @ h
-        innovation = float(h @ ph) + max(variance, 1e-12)
+        top = self._A[: self.size]  # [P, x]
+        row = np.array(h).dot(top)  # [h P, h x]
+        ph = row[: self.size]
+        innovation = float(ph @ h) + max(variance, 1e-12)
         if residual * residual > self.settings.gate**2 * innovation:
             return False
-        gain = ph / innovation
-        self.x += gain * residual
-        self.P -= np.outer(gain, ph)
+        row[self.size] = -residual
+        top -= np.outer(ph / innovation, row)
         return True
 
     def estimate(self, missing: tuple[str, ...] = (), rejected: tuple[str, ...] = ()) -> FloorEstimate:
         """The belief at the current travel, and the flags of the last step."""
-        s, c, values = self.s, self.caster_offset, self.x.tolist()
-        i, t_axle = self._locate(s)
-        j, t_caster = self._locate(s - c)
-        w, wc, w1, wc1 = basis(t_axle, 0), basis(t_caster, 0), basis(t_axle, 1), basis(t_caster, 1)
+        return self._estimate(missing, rejected)
+
+    def _estimate(
+        self,
+        missing: tuple[str, ...],
+        rejected: tuple[str, ...],
+        at: tuple[Weights, Weights, Weights, Weights] | None = None,
+        moments: tuple[float, float, float] | None = None,
+    ) -> FloorEstimate:
+        """The estimate at the current travel.
+
+        Args:
+            missing: the sensors without a usable reading this step.
+            rejected: the sensors whose reading was refused.
+            at: the weights of height and slope at the axle and at the caster, if known.
+            moments: (var d0, cov(d0, u), var u) of the chord slope u, if known; else from P.
+        """
+        s, c, spacing, values = self.s, self.caster_offset, self.window.spacing, self.x.tolist()
+        (i, t_axle), (j, t_caster) = self._axle, self._caster
+        if at is None:
+            (w, w1, _), (wc, wc1, _) = bases(t_axle), bases(t_caster)
+        else:
+            w, w1, wc, wc1 = at
         d0 = _dot(w, values, i)
         u = (d0 - _dot(wc, values, j)) / c
         factor = 1.0 / (1.0 + u * u)
-        slope = _dot(w1, values, i) / self.window.spacing
-        pitch_gradient = -factor * (_dot(w1, values, i) - _dot(wc1, values, j)) / (c * self.window.spacing)
-        G = self._G
-        G.fill(0.0)
-        G[0, i - 1 : i + 3] = w
-        G[1, i - 1 : i + 3] = [-factor / c * weight for weight in w]
-        G[1, j - 1 : j + 3] = [factor / c * weight for weight in wc]
-        (p00, p01), (p10, p11) = (G @ self.P @ G.T).tolist()
-        return FloorEstimate(
+        rise = _dot(w1, values, i)  # slope at the axle times the spacing
+        slope = rise / spacing
+        pitch_gradient = -factor * (rise - _dot(wc1, values, j)) / (c * spacing)
+        if moments is None:
+            G = np.zeros((2, self.size))
+            G[0, i - 1 : i + 3] = w
+            G[1, i - 1 : i + 3] = [weight / c for weight in w]
+            G[1, j - 1 : j + 3] = [-weight / c for weight in wc]
+            (var_d0, cov), (_, var_u) = (G @ self.P @ G.T).tolist()
+        else:
+            var_d0, cov, var_u = moments
+        # theta1 = -atan(u): d theta1 / du = -factor
+        p00, p01, p11 = var_d0, -factor * cov, factor * factor * var_u
+        return trusted_estimate(
             s=s,
             d0=d0,
             theta1=-math.atan(u),
@@ -405,7 +508,7 @@ class TerrainObserver:
             theta1_dot=pitch_gradient * self.speed,
             d0_std=math.sqrt(max(p00, 0.0)),
             theta1_std=math.sqrt(max(p11, 0.0)),
-            covariance=(p00, p01, p10, p11),
+            covariance=(p00, p01, p01, p11),
             tilt_bias=values[self._biases[0]],
             missing=missing,
             rejected=rejected,
@@ -413,7 +516,7 @@ class TerrainObserver:
 
     def unusable_reason(self) -> str | None:
         """Why the estimate can no longer be used (not finite, too uncertain), or None."""
-        if not (np.isfinite(self.x).all() and np.isfinite(self.P).all()):
+        if not np.isfinite(self._A).all():
             return "the floor estimate is not finite"
         d0_std = self.estimate().d0_std
         if d0_std > self.settings.max_height_std:
