@@ -3,13 +3,17 @@
 Run: ``python benchmarks/bench_observer.py [--run-seconds S]``. Prints two tables:
 
 1. the median time of one control period's update (tilt, gyro and accelerometer
-   fused, the estimate with its covariance) of :class:`~wmm.terrain.TerrainObserver`,
+   fused, the estimate with its covariance) of :class:`~wmm.estimation.TerrainObserver`,
    and of the chord estimator with its two slope trackers (what ``--estimator chord``
-   does each period), over repetitions, and their ratio;
+   does each period), over repetitions, and their ratio (the median of the ratios
+   of repetitions run one after the other, observer then chord);
 2. the wall time of the same ``terrain`` run (default 60 s simulated) with true
-   compensation and with the observer, and their ratio.
+   compensation and with the observer, and their ratio (likewise paired).
 
-Both are measured in the same process; the machine's load moves both alike.
+Both are measured in the same process, the peers' repetitions interleaved, so that
+the machine's load moves both alike. The issue's targets: one update at most 20 us
+(written on a machine where the chord peer took about 8 us: a ratio of 2.5), a run
+with the observer at most 1.3 times the run with true compensation.
 """
 
 from __future__ import annotations
@@ -30,15 +34,25 @@ PERIOD = 0.01  # [s]
 SPEED = 0.1  # [m/s]
 
 
-def median_seconds(function: Callable[[], object], repetitions: int = REPETITIONS) -> float:
-    """The median wall time of ``function()`` [s] (after one warm-up call)."""
-    function()
-    times = []
+def paired_seconds(
+    first: Callable[[], object], second: Callable[[], object], repetitions: int = REPETITIONS
+) -> tuple[float, float, float]:
+    """Median wall times [s] of ``first()`` and ``second()`` run in turn, and the median of their ratios."""
+    first()
+    second()  # warm-up
+    times: list[tuple[float, float]] = []
     for _ in range(repetitions):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        pair = []
+        for function in (first, second):
+            start = time.perf_counter()
+            function()
+            pair.append(time.perf_counter() - start)
+        times.append((pair[0], pair[1]))
+    return (
+        statistics.median(a for a, _ in times),
+        statistics.median(b for _, b in times),
+        statistics.median(a / b for a, b in times),
+    )
 
 
 def observer_updates() -> None:
@@ -61,17 +75,19 @@ def chord_updates() -> None:
         trackers[1].update(estimate.theta1, SPEED * PERIOD)
 
 
-def closed_loop(seconds: float) -> tuple[float, float]:
-    """Wall time [s] of the terrain preset with true compensation and with the observer."""
+def closed_loop(seconds: float) -> tuple[float, float, float]:
+    """Wall times [s] of the terrain preset with the observer and with true compensation, and their ratio."""
     from wmm.robot import load_robot
     from wmm.sim import preset, simulate
 
     robot = load_robot()
-    times = []
-    for compensation in ("true", "estimated"):
-        scenario = preset("terrain", robot=robot, duration=seconds, compensation=compensation)
-        times.append(median_seconds(lambda scenario=scenario: simulate(scenario, robot=robot), repetitions=3))
-    return times[0], times[1]
+    estimated, true = (
+        preset("terrain", robot=robot, duration=seconds, compensation=compensation)
+        for compensation in ("estimated", "true")
+    )
+    return paired_seconds(
+        lambda: simulate(estimated, robot=robot), lambda: simulate(true, robot=robot), repetitions=3
+    )
 
 
 def main() -> None:
@@ -81,17 +97,16 @@ def main() -> None:
         "--run-seconds", type=float, default=60.0, help="simulated time of the closed-loop runs [s]"
     )
     args = parser.parse_args()
-    observer = median_seconds(observer_updates) / STEPS
-    chord = median_seconds(chord_updates) / STEPS
+    observer, chord, ratio = paired_seconds(observer_updates, chord_updates)
     print(f"one control period's update (median of {REPETITIONS} x {STEPS})")
-    print(f"  {'observer (tilt, gyro, accelerometer)':40s} {observer * 1e6:8.1f} us")
-    print(f"  {'chord estimator and its trackers':40s} {chord * 1e6:8.1f} us")
-    print(f"  {'ratio':40s} {observer / chord:8.2f}")
-    true, estimated = closed_loop(args.run_seconds)
+    print(f"  {'observer (tilt, gyro, accelerometer)':40s} {observer / STEPS * 1e6:8.1f} us")
+    print(f"  {'chord estimator and its trackers':40s} {chord / STEPS * 1e6:8.1f} us")
+    print(f"  {'ratio (target <= 2.5, 20 us over 8 us)':40s} {ratio:8.2f}")
+    estimated, true, ratio = closed_loop(args.run_seconds)
     print(f"closed loop, terrain preset, {args.run_seconds:g} s simulated (median of 3)")
     print(f"  {'true compensation':40s} {true:8.2f} s")
     print(f"  {'estimated, the observer':40s} {estimated:8.2f} s")
-    print(f"  {'ratio':40s} {estimated / true:8.2f}")
+    print(f"  {'ratio (target <= 1.3)':40s} {ratio:8.2f}")
 
 
 if __name__ == "__main__":

@@ -161,12 +161,15 @@ def test_estimator_drift_under_a_bias_in_closed_loop(robot, estimator):
     )  # fmt: skip
     result = simulate(scenario, robot=robot)
     travel = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(result["x_c"]), np.diff(result["y_c"])))))
-    c = scenario.caster_offset
-    if estimator == "chord":  # -tan(b) per metre, in steps of one chord
-        drift = -math.tan(bias) * (travel + c)
-        assert np.abs(result["d0_est"] - drift).max() <= 1.05 * c * math.tan(bias)
+    # the start's fact read at the biased pitch: the torch, about 0.44 m ahead of C,
+    # seems to sit on a floor raised by p_x sin(b)
+    start = result["d0_est"][0]
+    assert 0.3 < start / math.sin(bias) < 0.6
+    if estimator == "chord":  # -tan(b) per metre: the straight floor the first pitch said, continued
+        # (within the few hundredths of a millimetre it holds while the start backs up)
+        np.testing.assert_allclose(result["d0_est"] - start, -math.tan(bias) * travel, rtol=0, atol=2e-5)
     else:  # -sin(b) per metre
-        np.testing.assert_allclose(result["d0_est"], -math.sin(bias) * travel, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(result["d0_est"] - start, -math.sin(bias) * travel, rtol=0, atol=1e-6)
     # the controller's floor is the believed one: its e3 is held near zero, so the
     # true torch height follows the drifting belief, -tan(b) (or -sin(b)) per metre
     late = result["t"] > 3.0

@@ -17,6 +17,8 @@ from wmm.cli import main
 from wmm.control import LyapunovController
 from wmm.exceptions import ParameterError
 from wmm.robot import load_robot
+from wmm.sensors import TiltSensor
+from wmm.sim import terrain_feed
 from wmm.sim.scenario import preset
 from wmm.sim.simulator import simulate
 
@@ -60,12 +62,63 @@ def test_no_true_floor_reaches_the_controller_when_estimated(robot, estimator):
     true = np.c_[result["d0"], result["theta1"]]
     believed = np.c_[result["d0_est"], result["theta1_est"]]
     assert np.array_equal(floors, believed)  # the controller's floor is the belief
-    # and never the truth, not even once (the chord and the integrator start on the
-    # true height, the start's fact, so their first d0 is not counted)
-    later = slice(1, None) if estimator != "observer" else slice(None)
-    assert not (floors[later] == true[later]).any()
+    # and never the truth, not even once, not even at the start
+    assert not (floors == true).any()
     if estimator == "observer":
         assert np.abs(floors - true)[:, 0].max() < 1.0 * MM  # though close to it
+
+
+class EstimatorSpy:
+    """Keeps the chord's or the integrator's estimator and every tilt it is fed."""
+
+    def __init__(self, monkeypatch) -> None:
+        self.made: list[object] = []
+        self.tilts: list[float] = []
+        make = terrain_feed.make_estimator
+
+        def spying(scenario):
+            estimator = make(scenario)
+            update = estimator.update
+
+            def recording(tilt, ds, dt):
+                self.tilts.append(tilt)
+                return update(tilt, ds, dt)
+
+            estimator.update = recording
+            self.made.append(estimator)
+            return estimator
+
+        monkeypatch.setattr(terrain_feed, "make_estimator", spying)
+
+
+@pytest.mark.parametrize("estimator", ["chord", "integrating"])
+def test_the_earlier_estimators_start_from_the_torch_height_alone(robot, estimator, monkeypatch):
+    estimators = EstimatorSpy(monkeypatch)
+    result, _ = run(robot, duration=1.0, compensation="estimated", estimator=estimator)
+    (made,) = estimators.made
+    assert getattr(made, "behind", None) is None  # no floor behind the platform
+    # its start is the torch's height read through the first (noisy, biased) tilt
+    d0_start, theta1_start = result["d0"][0], result["theta1"][0]
+    assert made.initial_height != d0_start
+    assert abs(made.initial_height - d0_start) < 0.05 * MM
+    # and what it is fed is the tilt sensor's, never the true pitch
+    assert 0.5 * len(result) < len(estimators.tilts) <= len(result)  # (the chord holds when backing up)
+    assert not np.isin(estimators.tilts, result["theta1"]).any()
+    assert estimators.tilts[0] != theta1_start
+
+
+@pytest.mark.parametrize("estimator", ["chord", "integrating"])
+def test_with_an_ideal_tilt_the_start_is_the_true_height(robot, estimator, monkeypatch):
+    estimators = EstimatorSpy(monkeypatch)
+    ideal = TiltSensor(noise_std=0.0, bias=0.0, bandwidth=None, resolution=0.0)
+    result, _ = run(robot, duration=0.2, compensation="estimated", estimator=estimator, tilt_sensor=ideal)
+    (made,) = estimators.made
+    # the torch's height and the true pitch give back the true d0: the fact, inverted
+    assert made.initial_height == pytest.approx(result["d0"][0], abs=1e-12)
+    # (the chord reads the height a chord back through a mean over its samples)
+    assert result["d0_est"][0] == pytest.approx(
+        result["d0"][0], abs=1e-12 if estimator == "integrating" else 0.03 * MM
+    )
 
 
 def test_compensation_off_hands_the_controller_a_flat_floor_and_no_rates(robot):

@@ -83,8 +83,10 @@ class Scenario:
             the torch height sensor; the default), ``"chord"`` (inverts the
             two-contact pitch) or ``"integrating"`` (the thesis's 2.4).
         floor_behind: what the chord estimator assumes of the floor under the
-            platform at the start, on [-c, 0]: ``"flat"`` (at the start height) or
-            ``"known"`` (the scenario's terrain, which must then be a TerrainProfile).
+            platform at the start, on [-c, 0]: ``"flat"`` (no relief: straight
+            along the first tilt reading, through the height the torch gives) or
+            ``"known"`` (an oracle: the scenario's terrain, which must then be a
+            TerrainProfile).
         tilt_sensor: the pitch sensor of ``"estimated"``, read every control period
             (copied and reset for each run); None for a default
             :class:`~wmm.sensors.tilt.TiltSensor` sampling at the control period.

@@ -18,12 +18,16 @@ what remains is the zero-order hold (the gradient changes during the period, abo
   :class:`~wmm.terrain.tracker.SlopeTracker` over s (``tracking_wavenumber``)
   turn its d0 and the measured pitch into the gradient. The tilt is first
   advanced by the sensor's (datasheet) time constant times the tracked pitch
-  rate, undoing the lag of its low-pass. ``"chord"`` (the default) inverts the
+  rate, undoing the lag of its low-pass. Both start from the start's one fact,
+  the torch's height (:class:`~wmm.sim.start_fact.StartFact`), read at the pitch
+  of the first tilt reading. ``"chord"`` inverts the
   two-contact geometry, reading its past through a centred mean (``chord_window``)
-  so that its noise stays bounded instead of growing as a random walk; nearly exact for
-  an ideal sensor if the floor under the platform at the start is known
-  (``floor_behind="known"``); assumed flat (``"flat"``), its error there repeats
-  with the period c for ever (2 mm of torch height on the 5 mm, 0.5 m floor).
+  so that its noise stays bounded instead of growing as a random walk; it takes
+  the floor under the platform at the start as straight along the first pitch
+  (``floor_behind="flat"``: no relief known), so the relief there is an error
+  that repeats with the period c for ever (about 2 mm of torch height on the
+  5 mm, 0.5 m floor); handed the true floor there (``"known"``, an oracle), it
+  is nearly exact for an ideal sensor.
   ``"integrating"`` is the thesis's (2.4): it takes the chord pitch for the slope
   at the axle, so its d0 is the floor smoothed over c and lagged by c / 2, as
   wrong in rate as no estimate at all on a 0.5 m period floor. The chord
@@ -40,10 +44,12 @@ for ``"estimated"``, a flat floor (0, 0) for ``"off"``.
 from __future__ import annotations
 
 import copy
+import math
 
 from wmm.sensors.tilt import TiltSensor
 from wmm.sim.plant import Plant
 from wmm.sim.scenario import Scenario
+from wmm.sim.start_fact import StartFact
 from wmm.terrain.estimator import ChordEstimator, IntegratingEstimator, TerrainEstimator
 from wmm.terrain.tracker import SlopeTracker
 
@@ -58,9 +64,10 @@ class TerrainFeed:
         plant: the true floor (its virtual joints and their gradient over s).
     """
 
-    def __init__(self, scenario: Scenario, plant: Plant) -> None:
+    def __init__(self, scenario: Scenario, plant: Plant, *, start: StartFact | None = None) -> None:
         self.mode = scenario.compensation
         self.plant = plant
+        self.start = start
         self.sensor: TiltSensor | None = None
         self.estimator: TerrainEstimator | None = None
         self.trackers: tuple[SlopeTracker, SlopeTracker] | None = None
@@ -69,7 +76,7 @@ class TerrainFeed:
             self.sensor = (
                 TiltSensor(sample_period=scenario.control_period) if sensor is None else copy.deepcopy(sensor)
             )
-            self.estimator = make_estimator(scenario, plant)
+            self.estimator = make_estimator(scenario)
             wavenumber = scenario.tracking_wavenumber
             self.trackers = (SlopeTracker(wavenumber), SlopeTracker(wavenumber))
         self.reset()
@@ -126,6 +133,13 @@ class TerrainFeed:
         theta1_true = self.plant.terrain_joints(s)[1]
         if not self._started:
             tilt = sensor.measure(theta1_true, 0.0)
+            if self.start is not None and not _floor_given(estimator):
+                # the start's one fact: the torch's height, at the pitch the tilt reads;
+                # under the platform the floor is taken straight along that pitch
+                estimator.initial_height = self.start.height_of_c(tilt)
+                if isinstance(estimator, ChordEstimator):
+                    estimator.initial_slope = math.tan(-tilt)
+                estimator.reset()
             estimate = estimator.update(tilt, 0.0, 0.0)
             ds = 0.0
             self._started = True
@@ -144,22 +158,29 @@ class TerrainFeed:
         self._believed = (estimate.d0, estimate.theta1)
 
 
-def make_estimator(scenario: Scenario, plant: Plant) -> TerrainEstimator:
-    """The scenario's terrain estimator, starting at the true height of the start.
+def _floor_given(estimator: TerrainEstimator) -> bool:
+    """Whether the estimator was handed the floor behind the start (``floor_behind="known"``)."""
+    return isinstance(estimator, ChordEstimator) and estimator.behind is not None
 
-    The chord estimator takes the floor behind the start, on [-c, 0], from the
-    scenario's terrain when ``floor_behind == "known"``, else flat at the start
-    height; it reads its past through a mean ``chord_window`` wide. The estimators' own
-    rate filters are not used (the feed tracks the gradient over s instead).
+
+def make_estimator(scenario: Scenario) -> TerrainEstimator:
+    """The scenario's terrain estimator; the feed starts it on the start's fact.
+
+    Nothing of the true floor reaches it: its height at the start comes from the
+    torch's height and the first tilt reading (:class:`~wmm.sim.start_fact.StartFact`),
+    and the chord estimator takes the floor under the platform at the start, on
+    [-c, 0], as straight along that pitch (``floor_behind="flat"``: no relief
+    assumed); only with ``floor_behind="known"``, an oracle for studies, is it
+    handed the scenario's true floor there. It reads its past through a mean
+    ``chord_window`` wide. The estimators' own rate filters are not used (the feed
+    tracks the gradient over s instead).
     """
-    d0_start = plant.terrain_joints(0.0)[0]
     if scenario.estimator == "integrating":
-        return IntegratingEstimator(initial_height=d0_start, rate_bandwidth=None)
+        return IntegratingEstimator(rate_bandwidth=None)
     behind = scenario.terrain if scenario.floor_behind == "known" else None
     return ChordEstimator(
         scenario.caster_offset,
         behind=behind,
-        initial_height=d0_start,
         rate_bandwidth=None,
         window=scenario.chord_window,
     )

@@ -157,6 +157,7 @@ class ChordEstimator(TerrainEstimator):
         *,
         behind: TerrainProfile | None = None,
         initial_height: float = 0.0,
+        initial_slope: float = 0.0,
         rate_bandwidth: float | None = DEFAULT_RATE_BANDWIDTH,
         n_behind: int = 64,
         window: float | None = None,
@@ -166,8 +167,12 @@ class ChordEstimator(TerrainEstimator):
         Args:
             caster_offset: c, axle to caster contact [m], > 0.
             behind: the floor under the platform at the start, on [-c, 0] (and
-                half a window further back), if known; default flat at ``initial_height``.
+                half a window further back), if known; default the straight line
+                through ``initial_height`` at ``initial_slope``.
             initial_height: d0 at the start [m] when ``behind`` is not given.
+            initial_slope: the floor's slope df/ds under the platform at the start
+                [-] when ``behind`` is not given (``tan(-theta1)``: the chord the
+                first tilt reading says; 0: flat).
             rate_bandwidth: -3 dB frequency of the rate filters [Hz], or ``None``.
             n_behind: samples of ``behind`` over [-c, 0].
             window: width [m], in (0, c), of the centred mean that reads
@@ -183,6 +188,7 @@ class ChordEstimator(TerrainEstimator):
         if window is not None and not 0.0 < window < self.caster_offset:
             raise ParameterError("window", window, f"a width in (0, {self.caster_offset:g}) m or None")
         self.window = window
+        self.initial_slope = check_finite("initial_slope", initial_slope)
         if behind is not None:
             initial_height = behind.height(0.0)
         super().__init__(initial_height=initial_height, rate_bandwidth=rate_bandwidth)
@@ -193,7 +199,7 @@ class ChordEstimator(TerrainEstimator):
         half = 0.0 if self.window is None else 0.5 * self.window  # the mean reaches half a window further
         positions = np.linspace(-self.caster_offset - half, 0.0, self.n_behind)
         if self.behind is None:
-            heights = np.full_like(positions, self.initial_height)
+            heights = self.initial_height + self.initial_slope * positions
         else:
             heights = self.behind.height(positions)
         self._history: deque[tuple[float, float]] = deque(

@@ -21,6 +21,7 @@ import numpy as np
 from wmm.sim.belief import Belief
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
+from wmm.sim.start_fact import start_fact
 from wmm.sim.terrain_feed import TerrainFeed
 from wmm.sim.truth import Truth
 
@@ -53,8 +54,8 @@ class TerrainStage(Stage):
         self.feed: TerrainFeed | None = None
 
     def reset(self, truth: Truth, belief: Belief) -> None:
-        """Build the feed over the true floor and start it at s = 0."""
-        self.feed = TerrainFeed(self.scenario, truth.plant)
+        """Build the feed over the true floor; start it at s = 0 on the start's fact (the torch's height)."""
+        self.feed = TerrainFeed(self.scenario, truth.plant, start=start_fact(truth, belief))
         belief.terrain_estimate = self.feed.believed_joints
 
     def sense(self, truth: Truth, belief: Belief) -> None:

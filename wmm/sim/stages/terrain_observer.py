@@ -42,6 +42,7 @@ from wmm.sim.columns import Column
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
 from wmm.sim.stages.terrain import METADATA_KEYS, SETTLE_TIME, summarize_floor
+from wmm.sim.start_fact import StartFact, torch_in_platform
 from wmm.sim.truth import Truth
 
 #: The default tilt sensor's bias: the calibration's residual, 0.004 deg, its sign drawn from seed 0.
@@ -104,26 +105,15 @@ class ObserverStage(Stage):
         self._belief = belief
         self._scratch = RobotState(truth.state.robot)
         self._time, self._s, self._speed = truth.time, truth.s, truth.v
-        self.observer.start(truth.state.torch_xyz()[2], self._torch_in_platform(truth, belief))
+        fact = StartFact(float(truth.state.torch_xyz()[2]), self._torch_in_platform(truth, belief))
+        self.observer.start(fact.torch_height, fact.torch_in_platform)
         self._estimate = None
         self._arm_past: deque[tuple[float, tuple[float, float]]] = deque()  # (t [s], (p_x, p_z) [m])
         self._write(belief, truth.v)
 
     def _torch_in_platform(self, truth: Truth, belief: Belief) -> tuple[float, float]:
         """(p_x, p_z) of the torch tip in the platform frame at C, from the (measured) arm joints [m]."""
-        robot = truth.state.robot
-        q = truth.state.q.copy()
-        if belief.joints is not None:
-            q[[robot.q_index(n) for n in robot.arm_joints]] = belief.joints
-        for name in ("base_x", "base_y", "terrain_z", "terrain_pitch"):
-            q[robot.q_index(name)] = 0.0
-        yaw = robot.q_index("base_yaw")
-        q[yaw], q[yaw + 1] = 1.0, 0.0
-        scratch = self._scratch
-        assert scratch is not None
-        scratch.update(q, check=False)
-        x, _, z = scratch.torch_xyz()
-        return x, z
+        return torch_in_platform(truth, belief, self._scratch)
 
     def sense(self, truth: Truth, belief: Belief) -> None:
         """Read the sensors at a control instant, update the observer, write the belief (held between)."""
