@@ -196,3 +196,19 @@ def test_a_saturated_accelerometer_is_refused_and_the_loop_goes_on(robot):
     for name in ("v", "w", "theta2_rate", "theta3_rate", "theta4_rate", "d0_est"):
         assert np.isfinite(result[name]).all(), name
     assert np.abs(result["e3"][result["t"] >= 1.0]).max() < 1.0 * MM  # the tilt and the gyro still hold it
+
+
+@pytest.mark.parametrize("pitch_model", ["two_contact", "slope"])
+def test_the_stage_feels_the_floor_the_plant_holds(robot, pitch_model):
+    from wmm.sim.plant import Plant
+    from wmm.sim.stages.terrain_observer import _floor_felt
+    from wmm.terrain import parse_terrain_spec
+
+    plant = Plant(robot, parse_terrain_spec("sine:amplitude=0.005,period=0.5+step:height=0.002,at=1.0"),
+                  pitch_model=pitch_model)  # fmt: skip
+    for s in (0.0, 0.37, 1.01, 1.2):
+        theta1, d0_s, theta1_s, curvature = _floor_felt(plant, s)
+        assert theta1 == pytest.approx(plant.terrain_joints(s)[1], abs=1e-15)
+        assert (d0_s, theta1_s) == pytest.approx(plant.terrain_gradient(s), abs=1e-15)
+        assert curvature == pytest.approx(float(plant.terrain.curvature(s)), abs=1e-15)
+    assert _floor_felt(Plant(robot, None), 0.5) == (0.0, 0.0, 0.0, 0.0)

@@ -1,8 +1,8 @@
 """The floor estimated with nothing known about it: a Kalman filter over a window of the floor.
 
 State. The floor near the platform is a cubic B-spline over the knots of a
-:class:`~wmm.estimation.knot_window.KnotWindow` (0.025 m apart, from the caster's
-contact c behind the axle, with a margin, to a few knots ahead), and the state is
+:class:`~wmm.estimation.knot_window.KnotWindow` (0.0125 m apart, c/16, from the
+caster's contact c behind the axle, with a margin, to a few knots ahead: 26 knots), and the state is
 ``x = [h_0 .. h_N-1, b_tilt, b_gyro, b_accel]``: the knot heights [m], the
 tilt sensor's bias [rad], the gyro's [rad/s] and the accelerometer's along the
 platform's z [m/s^2]. With ``f`` the spline and u the chord slope,
@@ -16,9 +16,9 @@ ahead. When the axle enters a new knot interval the window slides: the knot
 furthest behind is dropped (marginalised) and a knot is added ahead by linear
 extrapolation, ``h_new = 2 h_N-1 - h_N-2 + w``, ``w ~ N(0, slope_walk^2 spacing^3)``:
 the floor's slope is a random walk over the travel of intensity
-``slope_walk`` [rad/sqrt(m)] (0.1 by default: second differences of 0.4 mm over
-0.025 m, those of an ISO 8608 class B floor and of the 5 mm, 0.5 m sine). The
-biases are constants. At the start the floor is unknown: the knots' prior is
+``slope_walk`` [rad/sqrt(m)] (0.1 by default: the slope changes by about
+0.1 sqrt(0.025) = 0.016 per 0.025 m, as an ISO 8608 class B floor's and the 5 mm,
+0.5 m sine's do). The biases are constants. At the start the floor is unknown: the knots' prior is
 that random walk run both ways from the axle, plus an unknown level
 (``initial_height_std``) and slope (``initial_slope_std``); the biases' priors are
 their residuals after calibration.
@@ -46,9 +46,25 @@ Limits. A tilt bias is a slope: nothing on the platform tells them apart, so
 sensor bounds it. A reading that is ``None`` or ``nan`` is a dropout: the
 filter coasts on the others, and its uncertainty grows with the travel. A
 reading at its sensor's range, or whose innovation exceeds ``gate`` standard
-deviations (200 by default: gross faults only; a 2 mm floor step gives 50, and a
+deviations (200 by default: gross faults only; a 2 mm floor step gives tens, and a
 tighter gate refused it and lost the floor), is refused. Both are reported per
 step (:class:`FloorEstimate`); a biased sensor goes through and biases the estimate.
+
+Knot spacing. What bounds the error on hard floors is the spline's resolution,
+not the prior: a 2 mm step 0.05 m wide, or a 0.1 m sine (four knots a period at
+0.025 m), is not a cubic spline of 0.025 m knots, and the misfit, met again when
+the caster crosses the same floor c later, jolts the estimate. At 0.025 m, 20 s
+at 0.1 m/s with the lever controller, the 2 mm step gave 1.14 mm peak |e3| after
+2 s and the 5 mm, 0.1 m sine 0.57 mm; at 0.0125 m 0.53 and 0.20 mm (the true
+floor's: 0.20 and 0.064 mm), the preset's unchanged (0.27, 0.27, 0.12 mm for
+lyapunov, qp, lever). A slope walk ten times larger or a gate five times wider
+changed the step by under 2 %. A finer window costs a few per cent of an update
+(its cost is the number of numpy calls, not the state's length).
+
+Computation. The state and covariance are kept side by side and each period's
+readings fused in one sparse update (:mod:`wmm.estimation.sparse_update`); the
+window slides by slicing. ``tests/observer_reference.py`` keeps the straightforward
+dense form, which every update matches to round-off.
 """
 
 from __future__ import annotations

@@ -73,7 +73,7 @@ class ObserverSettings:
     """
 
     caster_offset: float = 0.20
-    knot_spacing: float = 0.025
+    knot_spacing: float = 0.0125
     margin: float = 0.05
     slope_walk: float = 0.1
     initial_height_std: float = 0.01

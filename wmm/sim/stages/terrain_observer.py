@@ -39,6 +39,7 @@ from wmm.sensors.through_arc import ThroughArcSensor
 from wmm.sensors.tilt import TiltSensor
 from wmm.sim.belief import Belief
 from wmm.sim.columns import Column
+from wmm.sim.plant import Plant
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
 from wmm.sim.stages.terrain import METADATA_KEYS, SETTLE_TIME, summarize_floor
@@ -49,6 +50,28 @@ from wmm.sim.truth import Truth
 DEFAULT_TILT_BIAS = RESIDUAL_TILT_BIAS * (1.0 if np.random.default_rng(0).random() < 0.5 else -1.0)
 #: Values of the sensor flag columns.
 USED, MISSING, REFUSED = 1.0, 0.0, -1.0
+
+
+def _floor_felt(plant: Plant, s: float) -> tuple[float, float, float, float]:
+    """What the platform's sensors feel of the true floor at travel ``s`` [m].
+
+    The same values as ``plant.terrain_joints`` and ``plant.terrain_gradient`` (the
+    pitch [rad], dd0/ds [-], dtheta1/ds [rad/m]) and the floor's curvature [1/m],
+    from three evaluations of the profile at the axle and the caster together
+    instead of ten one by one.
+    """
+    floor = plant.terrain
+    if floor is None:
+        return 0.0, 0.0, 0.0, 0.0
+    c = plant.caster_offset
+    contacts = np.array([s, s - c])
+    (height, height_c), (slope, slope_c) = floor.height(contacts).tolist(), floor.slope(contacts).tolist()
+    curvature = float(floor.curvature(s))
+    if plant.two_contact:
+        u, u_s = (height - height_c) / c, (slope - slope_c) / c
+    else:
+        u, u_s = slope, curvature
+    return -math.atan(u), slope, -u_s / (1.0 + u * u), curvature
 
 
 def make_height_sensor(name: str, period: float, seed: int) -> TorchHeightSensor | None:
@@ -124,10 +147,7 @@ class ObserverStage(Stage):
         self._time, self._s = truth.time, truth.s
         accel = 0.0 if dt <= 0.0 else (truth.v - self._speed) / dt  # the period's mean acceleration
         self._speed = truth.v
-        plant = truth.plant
-        d0_s, theta1_s = plant.terrain_gradient(truth.s)
-        curvature = 0.0 if plant.terrain is None else float(plant.terrain.curvature(truth.s))
-        _, theta1 = plant.terrain_joints(truth.s)
+        theta1, d0_s, theta1_s, curvature = _floor_felt(truth.plant, truth.s)
         tilt = self.tilt.measure(theta1, dt)
         imu = self.imu.measure(
             pitch_rate=theta1_s * truth.v,
