@@ -211,7 +211,8 @@ class TerrainObserver:
         Returns:
             The estimate at the new travel.
         """
-        dt = check_nonnegative("dt", dt)
+        if not (type(dt) is float and 0.0 <= dt < math.inf):  # (the check's call, only when needed)
+            dt = check_nonnegative("dt", dt)
         if not math.isfinite(ds) or (dt == 0.0 and ds != 0.0):
             raise ParameterError("ds", ds, "a finite odometry step [m] (0 when dt = 0)")
         acceleration = 0.0
@@ -428,15 +429,17 @@ class TerrainObserver:
             m = len(names)
             layout, T = self._sparse.moments(self._A, tuple(shapes), weights, m)
             gate2 = self._gate2
-            refused = [k for k in range(m) if residuals[k] ** 2 > gate2 * (T[2 + k][2 + k] + variances[k])]
+            S = [T[2 + k][2:] for k in range(m)]
+            refused = []
+            for k in range(m):
+                S[k][k] += variances[k]
+                if residuals[k] ** 2 > gate2 * S[k][k]:
+                    refused.append(k)
             if refused:  # drop them and build the rows again
                 for k in reversed(refused):
                     rejected.append(names.pop(k))
                     del residuals[k], variances[k], shapes[2 + k], weights[12 + 9 * k : 21 + 9 * k]
                 continue
-            S = [T[2 + k][2:] for k in range(m)]
-            for k in range(m):
-                S[k][k] += variances[k]
             S_inv = inverse(S)
             self._sparse.apply(self._A, layout, S_inv)
             moments = read_along(T, S_inv)
