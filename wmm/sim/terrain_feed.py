@@ -25,9 +25,9 @@ what remains is the zero-order hold (the gradient changes during the period, abo
   so that its noise stays bounded instead of growing as a random walk; it takes
   the floor under the platform at the start as straight along the first pitch
   (``floor_behind="flat"``: no relief known), so the relief there is an error
-  that repeats with the period c for ever (about 2 mm of torch height on the
-  5 mm, 0.5 m floor); handed the true floor there (``"known"``, an oracle), it
-  is nearly exact for an ideal sensor.
+  that repeats with the period c for ever (3.6 mm peak |e3| after 2 s on the
+  terrain preset, lyapunov, 20 s); handed the true floor there (``"known"``, an
+  oracle), it is nearly exact for an ideal sensor.
   ``"integrating"`` is the thesis's (2.4): it takes the chord pitch for the slope
   at the axle, so its d0 is the floor smoothed over c and lagged by c / 2, as
   wrong in rate as no estimate at all on a 0.5 m period floor. The chord
