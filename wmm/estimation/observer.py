@@ -57,9 +57,11 @@ the caster crosses the same floor c later, jolts the estimate. At 0.025 m, 20 s
 at 0.1 m/s with the lever controller, the 2 mm step gave 1.14 mm peak |e3| after
 2 s and the 5 mm, 0.1 m sine 0.57 mm; at 0.0125 m 0.53 and 0.20 mm (the true
 floor's: 0.20 and 0.064 mm), the preset's unchanged (0.27, 0.27, 0.12 mm for
-lyapunov, qp, lever). A slope walk ten times larger or a gate five times wider
-changed the step by under 2 %. A finer window costs a few per cent of an update
-(its cost is the number of numpy calls, not the state's length).
+lyapunov, qp, lever). Without the closed loop (:func:`~wmm.estimation.run_open_loop`,
+0.025 m knots) the observer's own peak torch height error on the step was 0.425 mm,
+0.424 mm with a slope walk ten times larger, 0.425 mm with a gate five times wider,
+0.185 mm with 0.0125 m knots. A finer window costs a few per cent of an update (its
+cost is the number of numpy calls, not the state's length).
 
 Computation. The state and covariance are kept side by side and each period's
 readings fused in one sparse update (:mod:`wmm.estimation.sparse_update`); the
