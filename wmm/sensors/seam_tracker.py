@@ -13,14 +13,28 @@ reference is the drawing displaced by a local fit of the buffer:
   with N points of noise sigma each, the estimate's standard deviation is
   sigma sqrt([1, 0, 0] (X^T X)^-1 [1, 0, 0]^T), X the fit's design (about
   sigma sqrt(9 / 4N) for evenly spaced points): :meth:`predicted_std`.
-- **coasting** (a gap in the readings, or u beyond the last point): a least-squares line
-  over the points within ``window`` on either side of the stretch with no readings
-  (interpolating across it), or over the last 2 ``window`` of points (extrapolating the
-  last estimate's deviation and its rate); the drawing itself before any reading.
+- **coasting** (a gap in the readings longer than ``window``, or u beyond the last
+  point): a least-squares quadratic over the points within ``window`` on either side of
+  the stretch with no readings (interpolating across it with the curvature both sides
+  agree on, so that the reference's heading and turn rate do not jump where coasting
+  begins; a line with fewer than 3 points beyond), or a line over the last 2 ``window``
+  of points (extrapolating the last estimate's deviation and its rate); the drawing
+  itself before any reading.
 
 The believed reference runs at the welding speed along the believed seam's own arc
 length: u advances by v dt / |dp/du| at the believed seam, so the believed point keeps
 pace with the true one (the true seam is longer than its drawing).
+
+**Outliers** (a tack weld's bead, spatter): a reading whose vertical deviation departs
+from the recent believed seam by more than ``gate`` is rejected (not put in the buffer)
+and counted (:attr:`SeamTracker.rejected`). The recent believed seam is a line through
+the last 8 accepted points (at most 2 ``window`` behind), extrapolated to the reading;
+the gate holds while the readings it rejects span at most ``gate_span`` (longer than a
+tack weld, 10 to 30 mm) and start within ``window`` of the last accepted point: a
+longer run is a real step of the seam, accepted from there on (the fit starts afresh).
+The default gate, 0.3 mm, is 6 times the scanner's default noise and 3 times what a
+5 mm vertical sine of 1 m period changes over the line's extrapolation; a tack's bead
+stands 1 to 3 mm. Its rejected stretch is coasted as a gap is.
 
 The tracker also measures how long the scanner has been blind: the drawing's arc length
 from the last seam point seen to the scan line's centre at the latest reading that saw
@@ -46,6 +60,11 @@ from wmm.sensors.laser_scanner import LaserReading
 DEFAULT_WINDOW = 0.01
 #: Default blind distance after which the seam is lost [m of drawing]: twice a 50 mm gap.
 DEFAULT_LOST_LIMIT = 0.1
+#: Default outlier gate on the vertical residual [m]: 4 x the scanner's default noise.
+DEFAULT_GATE = 0.2e-3
+#: Longest run of rejected readings the gate keeps rejecting [m of drawing]: beyond a tack's 30 mm.
+DEFAULT_GATE_SPAN = 0.04
+_GATE_POINTS = 16  # accepted points the gate's line goes through
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,13 +87,24 @@ class SeamTracker:
         drawing: the nominal seam the readings are referred to.
         window: half-width of the local fit [m of drawing], > 0.
         lost_limit: blind distance beyond which the seam is lost [m of drawing], > 0.
+        gate: outlier gate on the vertical residual [m], > 0, or None to take every reading.
+        gate_span: longest run of readings the gate rejects [m of drawing], > 0.
     """
 
-    def __init__(self, drawing: Seam, *, window: float = DEFAULT_WINDOW,
-                 lost_limit: float = DEFAULT_LOST_LIMIT) -> None:  # fmt: skip
+    def __init__(
+        self,
+        drawing: Seam,
+        *,
+        window: float = DEFAULT_WINDOW,
+        lost_limit: float = DEFAULT_LOST_LIMIT,
+        gate: float | None = DEFAULT_GATE,
+        gate_span: float = DEFAULT_GATE_SPAN,
+    ) -> None:
         self.drawing = drawing
         self.window = check_positive("window", window)
         self.lost_limit = check_positive("lost_limit", lost_limit)
+        self.gate = None if gate is None else check_positive("gate", gate)
+        self.gate_span = check_positive("gate_span", gate_span)
         self._table = SampledSeam(drawing)
         self.reset()
 
@@ -91,6 +121,9 @@ class SeamTracker:
         self.blind = 0.0
         self.last_seen = math.nan
         self.deviation = (math.nan, math.nan)
+        self.rejected = 0  # readings rejected by the gate
+        self._run: float | None = None  # where the current run of rejected readings began [m]
+        self._anchor = -math.inf  # the gate's line uses the points from here on [m]
 
     # -- readings ------------------------------------------------------------------------
 
@@ -119,13 +152,42 @@ class SeamTracker:
         offset = (point[0] - base[0], point[1] - base[1], point[2] - base[2])
         if self._n and u <= self._u[self._n - 1]:
             return  # a point behind the buffer's front: the scanner went back; keep the first
+        vertical = dot(offset, up)
+        if self._outlier(u, vertical):
+            self.rejected += 1
+            return
         if self._n == self._u.size:
             self._u = np.concatenate([self._u, np.empty(self._u.size)])
             self._values = np.vstack([self._values, np.empty_like(self._values)])
         self._u[self._n] = u
-        self._values[self._n] = (dot(offset, normal), dot(offset, up))
+        self._values[self._n] = (dot(offset, normal), vertical)
         self._n += 1
         self.last_seen, self.blind = u, 0.0
+
+    def _outlier(self, u: float, vertical: float) -> bool:
+        """Whether a reading at u with vertical deviation ``vertical`` [m] is rejected by the gate."""
+        n = self._n
+        if self.gate is None or n < 2:
+            return False
+        us = self._u
+        start = u if self._run is None else self._run
+        if start - us[n - 1] > self.window or u - start > self.gate_span:
+            if self._run is not None:  # a long run: a step of the seam, not a bead; start afresh
+                self._anchor = u
+            self._run = None
+            return False
+        lo = max(
+            n - _GATE_POINTS, int(np.searchsorted(us[:n], max(us[n - 1] - 2.0 * self.window, self._anchor)))
+        )
+        if n - lo < 2:
+            self._run = None
+            return False
+        _, predicted = _fit(us[lo:n] - u, self._values[lo:n], 1)
+        if abs(vertical - float(predicted[0])) <= self.gate:
+            self._run = None
+            return False
+        self._run = start
+        return True
 
     @property
     def lost(self) -> bool:
@@ -154,17 +216,20 @@ class SeamTracker:
         i1 = int(np.searchsorted(us[:n], u + w, side="right"))
         behind = i0 < n and us[i0] <= u
         ahead = i1 > 0 and us[i1 - 1] >= u
-        if i1 - i0 >= 3 and behind and ahead:
-            return (*_fit(us[i0:i1] - u, self._values[i0:i1], 2), False)
         last = int(np.searchsorted(us[:n], u, side="right")) - 1  # the last point at or before u
-        if 0 <= last < n - 1:  # a stretch without readings: a line across it
+        hole = 0 <= last < n - 1 and us[last + 1] - us[last] > w  # no quadratic over two clusters
+        if i1 - i0 >= 3 and behind and ahead and not hole:
+            return (*_fit(us[i0:i1] - u, self._values[i0:i1], 2), False)
+        degree = 1
+        if 0 <= last < n - 1:  # a stretch without readings: a quadratic across it (a line if 2 points beyond)
             lo = int(np.searchsorted(us[:n], us[last] - w, side="left"))
             hi = int(np.searchsorted(us[:n], us[last + 1] + w, side="right"))
+            degree = 2 if hi - last - 1 >= 3 else 1
         elif last == n - 1:  # beyond the last reading: extrapolate the last estimate
             lo, hi = int(np.searchsorted(us[:n], us[last] - 2.0 * w, side="left")), n
         else:  # before the first reading
             lo, hi = 0, int(np.searchsorted(us[:n], us[0] + 2.0 * w, side="right"))
-        return (*_fit(us[lo:hi] - u, self._values[lo:hi], 1), True)
+        return (*_fit(us[lo:hi] - u, self._values[lo:hi], degree), True)
 
     def predicted_std(self, u: float, noise: float) -> float:
         """Predicted standard deviation [m] of the seen estimate at u for reading noise ``noise`` [m rms]."""
