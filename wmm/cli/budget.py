@@ -38,7 +38,7 @@ BASE_MEMORY = 150 * 2**20
 BYTES_PER_CELL = 40
 #: Columns of a record of ``simulate`` (``--experiment`` adds its sensors' and servos' own).
 RECORD_COLUMNS = 47
-EXPERIMENT_COLUMNS = 67
+EXPERIMENT_COLUMNS = 75  # with the rollers' seam stage (its 8 columns)
 #: Floats the batch path keeps per run and control period (its references and running state).
 BATCH_FLOATS_PER_SAMPLE = 8
 #: Floats the disturbance study keeps per sample of one (period, speed) pair, its table and figure:

@@ -93,7 +93,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--seam-sensor",
         metavar="KIND",
         help="how the controller knows the seam: ideal (the true seam), laser (a line scanner ahead of the "
-        "torch), rollers (the thesis's sensor), none (the drawing) (default: ideal)",
+        "torch), rollers (the thesis's sensor), none (the drawing) (default: ideal; with --experiment, "
+        "rollers)",
     )
     add_wps_argument(parser)
     parser.add_argument(
@@ -306,7 +307,9 @@ def _run_into(
             from wmm.sim.experiment import run_experiment
             from wmm.sim.experiment_settings import ExperimentSettings
 
-            dsp = ExperimentSettings(period=scenario.control_period)
+            given = getattr(args, "seam_sensor", None) is not None
+            sensor = scenario.seam_sensor if given else "rollers"  # the prototype's, by default
+            dsp = ExperimentSettings(period=scenario.control_period, seam_sensor=sensor)
             controller = make_controller(args.controller, scenario)
             result = run_experiment(scenario, controller, settings=dsp, progress=progress.simulation)
         else:

@@ -6,8 +6,11 @@ prototype's sensors, its actuation the prototype's motors
 (:mod:`wmm.sim.stages.prototype`). Every DSP period T (10 ms, or 5 ms)
 :func:`run_experiment` does what the prototype did:
 
-1. **Sensors** read the true state: the two-roller sensor gives e1, e2 and e4
-   against the seam (:class:`~wmm.sensors.RollerSensor`), the joint potentiometers
+1. **Sensors** read the true state: the seam sensor of ``settings.seam_sensor``, a
+   seam stage as in :func:`~wmm.sim.simulate` (:mod:`wmm.sim.stages.seam`): by default
+   the thesis's two-roller sensor, which gives e1, e2 and e4 against the seam's wall
+   (:class:`~wmm.sensors.RollerSensor`, the settings' figures), or a laser line scanner
+   on the prototype, or the ideal sensor, or none (the drawing); the joint potentiometers
    theta2..theta4 (:class:`~wmm.sensors.Potentiometer`), the tilt sensor the pitch
    theta1 (:class:`~wmm.sensors.TiltSensor`); d0 is taken as true (estimating it
    from the tilt is the terrain compensation's business).
@@ -33,22 +36,31 @@ columns (errors, rates and angles **true**; rates as applied) and more:
 ``e1_measured`` .. ``e4_measured``, ``theta1_measured`` .. ``theta4_measured``,
 ``<motor>_command`` and ``<motor>_measured`` (the encoder's estimate) for the five
 motors (``wheel_left``, ``wheel_right``, ``theta2_rate`` .. ``theta4_rate``),
-``duty_<motor>``, ``pwm_saturated`` and ``rollers_clipped`` (a roller left its stroke:
-the arc preset's 0.26 m transient does, with the default 0.1 m stroke).
+``duty_<motor>``, ``pwm_saturated`` and, with the rollers, ``rollers_clipped`` (a roller
+left its stroke: the arc preset's 0.26 m transient does, with the default 0.1 m
+stroke), with the seam stage's columns (``seam_error_lateral``, ...). ``e1_measured``
+.. ``e4_measured`` are the errors as the controller had them: the rollers' readings,
+or, with another seam sensor, its state's against the reference it was given.
+
+Every seam sensor of :func:`~wmm.sim.simulate` is meaningful on the prototype (the
+laser's odometry is its wheel encoders'), so none is refused; a scenario that names
+another sensor than the settings' (and than the default ``"ideal"``) is refused, so
+that the two cannot silently disagree.
 """
 
 from __future__ import annotations
 
 from wmm.control.controller import Controller
 from wmm.control.lyapunov import LyapunovController
-from wmm.exceptions import ArmNotSupported
+from wmm.exceptions import ArmNotSupported, ParameterError
 from wmm.robot.model import RobotModel, load_robot
 from wmm.sim.experiment_settings import ExperimentSettings
 from wmm.sim.kernel import Kernel, Progress
 from wmm.sim.result import SimulationResult
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.floor import terrain_stage
-from wmm.sim.stages.prototype import MOTORS, PrototypeSensing, ServoActuation
+from wmm.sim.stages.prototype import MOTORS, PrototypeSensing, ServoActuation, prototype_rollers
+from wmm.sim.stages.seam import seam_stages
 from wmm.sim.stages.weld import weld_stage
 from wmm.sim.start import check_run_arguments
 
@@ -62,6 +74,8 @@ EXPERIMENT_COLUMNS: tuple[str, ...] = (
     "pwm_saturated",
     "rollers_clipped",
 )
+#: Of :data:`EXPERIMENT_COLUMNS`, those of the rollers: absent with another seam sensor.
+ROLLER_COLUMNS = ("rollers_clipped",)
 
 __all__ = ["EXPERIMENT_COLUMNS", "MOTORS", "run_experiment"]
 
@@ -89,6 +103,7 @@ def run_experiment(
             the joint limits, or (with ``scenario.saturate``) rate limits the supply cannot reach.
         UnreachablePose: a seam that starts out of the arm's reach.
         SimulationError: the run diverged or reached the seam's end (``partial`` holds the record).
+        ParameterError: also a scenario whose ``seam_sensor`` is neither ``"ideal"`` nor the settings'.
         ArmNotSupported: a scenario or robot with another arm than the thesis's (the
             emulation models its three potentiometers and motors).
     """
@@ -100,6 +115,11 @@ def run_experiment(
             arm=str(getattr(scenario.arm, "arm", None) or getattr(robot, "arm_name", "")),
         )
     settings = settings if settings is not None else ExperimentSettings()
+    if scenario.seam_sensor not in ("ideal", settings.seam_sensor):
+        raise ParameterError(
+            "seam_sensor", scenario.seam_sensor,
+            f"the experiment's, {settings.seam_sensor!r} (ExperimentSettings.seam_sensor sets it)",
+        )  # fmt: skip
     scenario = scenario.with_changes(control_period=settings.period)
     robot = robot if robot is not None else load_robot(None, **scenario.parameters)
     if scenario.saturate:
@@ -111,10 +131,14 @@ def run_experiment(
         scenario.gains, saturate=scenario.saturate
     )  # fmt: skip
     period = scenario.control_period
+    kind = settings.seam_sensor
+    seam = seam_stages(scenario, kind=kind, rollers=prototype_rollers(settings, robot))
+    order = tuple(c for c in EXPERIMENT_COLUMNS if kind == "rollers" or c not in ROLLER_COLUMNS)
     kernel = Kernel(
         scenario, controller, robot,
-        stages=(terrain_stage(scenario), PrototypeSensing(settings, robot, period), weld_stage(scenario)),
+        stages=(*seam, terrain_stage(scenario), PrototypeSensing(settings, robot, period),
+                weld_stage(scenario)),
         actuation=ServoActuation(settings, robot, period),
-        label="experiment", experiment=settings.as_dict(), column_order=EXPERIMENT_COLUMNS, progress=progress,
+        label="experiment", experiment=settings.as_dict(), column_order=order, progress=progress,
     )  # fmt: skip
     return kernel.run()

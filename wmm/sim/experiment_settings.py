@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field, replace
+from typing import get_args
 
 from wmm.actuators.encoder import DEFAULT_PULSES
 from wmm.actuators.motor import MotorModel
@@ -25,6 +26,7 @@ from wmm.sensors.rollers import (
     DEFAULT_ROLLER_NOISE,
     DEFAULT_STROKE,
 )
+from wmm.sim.scenario import SeamSensor
 
 #: The DSP's periods (3.1): 10 ms, and 5 ms "in some critical applications" [s].
 DSP_PERIODS = (0.01, 0.005)
@@ -54,6 +56,10 @@ class ExperimentSettings:
         joint_noise: noise of the joint potentiometers [rad rms] (assumed 0.05 deg).
         adc_bits: resolution of the DSP's ADC [bits] (10, 3.4), or None.
         tilt_noise: use the default (noisy, filtered) tilt sensor; else an ideal one.
+        seam_sensor: the prototype's seam sensor (:mod:`wmm.sim.stages.seam`): ``"rollers"``,
+            the thesis's (its figures are the roller fields above); ``"laser"``, a line
+            scanner on the prototype (the scenario's ``laser_scanner``); ``"ideal"`` (the
+            true seam) or ``"none"`` (the drawing), as in :func:`wmm.sim.simulate`.
         seed: seed of every noise source (each sensor draws from its own offset).
     """
 
@@ -75,6 +81,7 @@ class ExperimentSettings:
     joint_noise: float = math.radians(0.05)
     adc_bits: int | None = DSP_ADC_BITS
     tilt_noise: bool = True
+    seam_sensor: SeamSensor = "rollers"
     seed: int = 0
 
     def __post_init__(self) -> None:
@@ -97,6 +104,8 @@ class ExperimentSettings:
         for name in ("roller_baseline", "roller_stroke"):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
         check_bits(self.adc_bits)
+        if self.seam_sensor not in get_args(SeamSensor):
+            raise ParameterError("seam_sensor", self.seam_sensor, "one of " + ", ".join(get_args(SeamSensor)))
         if isinstance(self.seed, bool) or not isinstance(self.seed, int):
             raise ParameterError("seed", self.seed, "an integer")
         object.__setattr__(self, "motor_loops", bool(self.motor_loops))

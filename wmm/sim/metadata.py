@@ -23,8 +23,26 @@ from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Actuation, Stage
 from wmm.sim.summary import summarize
 
-#: Summary keys that only some configurations fill; None elsewhere (the batch path has no weld report).
-OPTIONAL_SUMMARY_KEYS = ("pwm_saturation_count", "rollers_clipped_count", "weld")
+#: Summary keys that only some configurations fill; None elsewhere (the batch path has no weld report;
+#: the seam sensor's keys without a seam stage, the laser's and the rollers' own with the other).
+OPTIONAL_SUMMARY_KEYS = (
+    "pwm_saturation_count",
+    "rollers_clipped_count",
+    "weld",
+    "seam_sensor",
+    "seam_error_rms_after_10s",
+    "seam_error_peak_after_10s",
+    "seam_lateral_peak_after_10s",
+    "seam_vertical_peak_after_10s",
+    "seam_coasting_samples",
+    "seam_blind_max",
+    "seam_lost_at",
+    "seam_rejected_readings",
+    "rollers_bridging_samples",
+    "rollers_dropped_samples",
+)
+#: Metadata keys that only some stages fill; None without them (the seam sensor's settings).
+OPTIONAL_METADATA_KEYS = ("seam_sensor",)
 
 
 def _plain(value: Any) -> Any:
@@ -102,6 +120,7 @@ def build_metadata(
         "caster_offset": sc.caster_offset,
         "compensation": sc.compensation,
     }
+    metadata.update(dict.fromkeys(OPTIONAL_METADATA_KEYS))
     for stage in stages:
         metadata.update(stage.metadata())
     metadata["stages"] = [stage.name for stage in stages]

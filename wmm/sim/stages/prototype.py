@@ -1,11 +1,13 @@
 """The thesis's prototype (3.2, 4.2) as kernel parts: its sensors and its motors.
 
-The sensors read the true state: the two-roller sensor gives e1, e2 and e4
-against the seam (:class:`~wmm.sensors.RollerSensor`), the joint potentiometers
-theta2..theta4 (:class:`~wmm.sensors.Potentiometer`), the tilt sensor the pitch
-theta1 (:class:`~wmm.sensors.TiltSensor`); d0 is taken as true (estimating it is
-the terrain compensation's business). The controller's state is then built from
-these readings alone (:mod:`wmm.sim.belief_state`).
+The sensors read the true state: the joint potentiometers theta2..theta4
+(:class:`~wmm.sensors.Potentiometer`), the tilt sensor the pitch theta1
+(:class:`~wmm.sensors.TiltSensor`); d0 is taken as true (estimating it is the
+terrain compensation's business). The seam sensor is a seam stage
+(:mod:`wmm.sim.stages.seam`) of the settings' ``seam_sensor``: by default the
+thesis's two-roller sensor (e1, e2 and e4 against the seam's wall,
+:class:`~wmm.sensors.RollerSensor`, built by :func:`prototype_rollers`). The
+controller's state is then built from these readings alone (:mod:`wmm.sim.belief_state`).
 
 The five motors (two wheels, three arm joints) each run a servo loop
 (:class:`~wmm.actuators.Servo`: encoder, the law (3.8), PWM, motor, backlash), or
@@ -43,7 +45,6 @@ _MEASURED = (
     *(Column(f"e{k}_measured", "rad" if k == 4 else "m", f"e{k} as measured") for k in (1, 2, 3, 4)),
     *(Column(f"theta{k}_measured", "rad", f"theta{k} as its sensor read it") for k in (1, 2, 3, 4)),
 )  # fmt: skip
-_CLIPPED = Column("rollers_clipped", "-", "1 when a roller left its stroke")
 _SERVO = (
     *(Column(f"{m}_command", "rad/s", f"{m} rate commanded") for m in MOTORS),
     *(Column(f"{m}_measured", "rad/s", f"{m} rate as its encoder estimated it") for m in MOTORS),
@@ -52,8 +53,18 @@ _SERVO = (
 )
 
 
+def prototype_rollers(settings: ExperimentSettings, robot: RobotModel) -> RollerSensor:
+    """The prototype's two-roller seam sensor, of the settings' figures, on the torch's side."""
+    st = settings
+    side: Literal["right", "left"] = "right" if robot.params["torch_side"] == "right" else "left"
+    return RollerSensor(st.roller_baseline, stroke=st.roller_stroke, bits=st.adc_bits,
+                        noise_std=st.roller_noise, odometer_resolution=st.odometer_resolution,
+                        odometer_noise=st.odometer_noise, side=side,
+                        seed=st.seed)  # fmt: skip
+
+
 class PrototypeSensing(Stage):
-    """The prototype's rollers, potentiometers and tilt sensor (see the module's docstring).
+    """The prototype's potentiometers and tilt sensor, and the errors as measured (see the module docstring).
 
     Args:
         settings: the sensors' resolutions, noises and seed.
@@ -62,59 +73,45 @@ class PrototypeSensing(Stage):
     """
 
     name = "prototype sensors"
-    columns = (*_MEASURED, _CLIPPED)
+    columns = _MEASURED
 
     def __init__(self, settings: ExperimentSettings, robot: RobotModel, period: float) -> None:
         st, seed = settings, settings.seed
-        side: Literal["right", "left"] = "right" if robot.params["torch_side"] == "right" else "left"
-        self.rollers = RollerSensor(st.roller_baseline, stroke=st.roller_stroke, bits=st.adc_bits,
-                                    noise_std=st.roller_noise, odometer_resolution=st.odometer_resolution,
-                                    odometer_noise=st.odometer_noise, side=side, seed=seed)  # fmt: skip
         self.pots = [Potentiometer(JOINT_SPAN, st.adc_bits, st.joint_noise, seed + 10 + k) for k in range(3)]
         self.tilt = TiltSensor(seed=seed + 20) if st.tilt_noise else TiltSensor.ideal(period)
         self.period = period
         self._arm = [robot.q_index(n) for n in robot.arm_joints]
         self._d0, self._theta1 = robot.q_index("terrain_z"), robot.q_index("terrain_pitch")
         self._belief: Belief | None = None
-        self._reading: tuple[float, ...] = (math.nan,) * 8
-        self._clipped = False
+        self._reading: tuple[float, ...] = (math.nan,) * 4
 
     def reset(self, truth: Truth, belief: Belief) -> None:
         """Keep the belief, to read the measured state's e3 at record time."""
         self._belief = belief
 
     def sense(self, truth: Truth, belief: Belief) -> None:
-        """Read the rollers (e1, e2, e4), the potentiometers and the tilt; d0 stays true."""
-        state, ref = truth.state, truth.reference
-        x_c, y_c, c, s = state.planar_pose()
-        x_w, y_w, z_w = state.torch_xyz()
-        x_r, y_r, z_r = ref.position.tolist()
-        e1, e2, _, _, _ = law.tracking_errors(c, s, x_c, y_c, x_w, y_w, z_w, x_r, y_r, z_r)  # (2.16)
-        e4 = float(ref.heading) - math.atan2(s, c)
-        v_r = float(ref.speed)
-        curvature = float(ref.turn_rate) / v_r if v_r > 0.0 else 0.0
-        reading = self.rollers.measure(e1, e2, e4, curvature=curvature, arc_length=float(ref.arc_length))
-        q = state.q
+        """Read the potentiometers and the tilt; d0 stays true."""
+        q = truth.state.q
         joints = tuple(pot.measure(float(q[i])) for pot, i in zip(self.pots, self._arm, strict=True))
         theta1 = self.tilt.measure(float(q[self._theta1]), self.period)
-        belief.errors = (reading.e1, reading.e2, reading.e4)
         belief.joints = joints
         if belief.terrain_joints is None:  # true compensation: the true height, the measured pitch
             belief.terrain_joints = (float(q[self._d0]), theta1)
-        self._clipped = reading.clipped
-        self._reading = (reading.e1, reading.e2, math.nan, reading.e4, theta1, *joints)
+        self._reading = (theta1, *joints)
 
     def row(self) -> tuple[float, ...]:
-        """The readings, e3 as the measured state gives it, and the clipping flag."""
+        """e1..e4 as the controller had them (the seam sensor's, or its state's), and the angles."""
         belief = self._belief
         assert belief is not None
-        e1, e2, _, e4, *angles = self._reading
-        e3 = float(belief.reference.position[2]) - belief.state.torch_xyz()[2]
-        return (e1, e2, e3, e4, *angles, 1.0 if self._clipped else 0.0)
-
-    def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
-        """``rollers_clipped_count``: samples at which a roller left its stroke."""
-        summary["rollers_clipped_count"] = int(np.count_nonzero(columns["rollers_clipped"]))
+        state, ref = belief.state, belief.reference
+        x_c, y_c, c, s = state.planar_pose()
+        x_w, y_w, z_w = state.torch_xyz()
+        x_r, y_r, z_r = ref.position.tolist()
+        e1, e2, e3, _, _ = law.tracking_errors(c, s, x_c, y_c, x_w, y_w, z_w, x_r, y_r, z_r)  # (2.16)
+        e4 = law.wrap_angle(float(ref.heading) - math.atan2(s, c))
+        if belief.errors is not None:  # the seam sensor's own readings
+            e1, e2, e4 = belief.errors
+        return (e1, e2, e3, e4, *self._reading)
 
 
 class ServoActuation(Actuation):

@@ -11,7 +11,9 @@ through its sensor, every controller on the same protocol (it gets
 - ``rollers``: the thesis's two-roller sensor (3.2, :class:`~wmm.sensors.RollerSensor`)
   measures e1, e2 and e4 against the true seam's wall at the torch; the controller
   tracks the drawing's reference with those errors, so it steers onto the wall. The
-  rollers do not measure height: e3 stays the drawing's;
+  rollers do not measure height: e3 stays the drawing's. Over a gap in the wall a
+  roller bridges it or drops into it (:func:`~wmm.sensors.rollers.roller_recess`),
+  flagged in ``rollers_on_gap``; with both dropped the errors are held (coasting);
 - ``laser``: a :class:`~wmm.sensors.LaserScanner` a lead ahead of the torch; its
   readings, mapped through the platform's odometry at their exposure, build the
   believed seam (:class:`~wmm.sensors.SeamTracker`), whose reference the controller
@@ -30,17 +32,20 @@ from __future__ import annotations
 import copy
 import math
 from collections.abc import Mapping
+from dataclasses import replace
 
 import numpy as np
 
+from wmm import law
 from wmm.exceptions import ParameterError
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import parse_seam_deviation
 from wmm.paths.reference import SeamReference
 from wmm.paths.seam import Seam
 from wmm.sensors.laser_scanner import LaserScanner
-from wmm.sensors.rollers import RollerSensor
-from wmm.sensors.seam_tracker import ScanPose, SeamTracker
+from wmm.sensors.odometry import WheelOdometry
+from wmm.sensors.rollers import BOTH_DROPPED, BRIDGING, ON_WALL, ONE_DROPPED, RollerSensor, roller_recess
+from wmm.sensors.seam_tracker import DEFAULT_GATE, ScanPose, SeamTracker
 from wmm.sim.belief import Belief
 from wmm.sim.columns import Column
 from wmm.sim.scenario import Scenario
@@ -60,6 +65,17 @@ _COLUMNS = (
     Column("seam_coasting", "-", "1 when the believed seam is coasted (no reading around the reference)"),
     Column("seam_blind", "m", "seam the sensor has passed since it last saw the seam"),
 )
+_CLIPPED = Column("rollers_clipped", "-", "1 when a roller left its stroke")
+_ON_GAP = Column(
+    "rollers_on_gap", "-", "0 on the wall, 1 a roller bridges a gap, 2 one dropped into it, 3 both"
+)
+_ODOMETRY = (
+    Column("odometry_error", "m", "distance of the odometry's platform centre from the true one"),
+    Column("odometry_heading_error", "rad", "the odometry's heading minus the true one"),
+)
+_REJECTED = Column(
+    "seam_rejected", "-", "laser readings the tracker rejected as outliers (a tack's bead) here"
+)
 
 
 class SeamStage(Stage):
@@ -70,7 +86,7 @@ class SeamStage(Stage):
     """
 
     name = "seam sensor"
-    columns = _COLUMNS
+    columns: tuple[Column, ...] = _COLUMNS
     kind = "ideal"
 
     def __init__(self, drawing: Seam) -> None:
@@ -99,7 +115,11 @@ class SeamStage(Stage):
         return self._row
 
     def metadata(self) -> Mapping[str, object]:
-        """The sensor's kind and settings."""
+        """The sensor's kind and settings, under ``seam_sensor``."""
+        return {"seam_sensor": self.settings()}
+
+    def settings(self) -> dict[str, object]:
+        """The sensor's kind and the drawing it refers to."""
         return {"kind": self.kind, "drawing": repr(self.drawing)}
 
     def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
@@ -146,18 +166,19 @@ class RollerStage(SeamStage):
     """
 
     kind = "rollers"
+    columns = (*_COLUMNS, _CLIPPED, _ON_GAP)
 
     def __init__(self, drawing: Seam, sensor: RollerSensor | None = None) -> None:
         super().__init__(drawing)
         self.template = sensor if sensor is not None else RollerSensor()
         self.sensor = copy.deepcopy(self.template)
-        self.clipped = 0
+        self.clipped, self.on_gap = False, ON_WALL
 
     def reset(self, truth: Truth, belief: Belief) -> None:
         """Copy and reseed the sensor."""
         self.sensor = copy.deepcopy(self.template)
         self.sensor.reset()
-        self.clipped = 0
+        self.clipped, self.on_gap, self.coasting = False, ON_WALL, False
         self._reference = self.drawing.reference(0.0)
         self._errors: tuple[float, float, float] | None = None
 
@@ -171,9 +192,22 @@ class RollerStage(SeamStage):
         e4 = float(true.heading) - math.atan2(s, c)
         v_r = float(true.speed)
         curvature = float(true.turn_rate) / v_r if v_r > 0.0 else 0.0
-        reading = self.sensor.measure(c * dx + s * dy, c * dy - s * dx, e4, curvature=curvature,
-                                      arc_length=float(true.arc_length))  # fmt: skip
-        self.clipped += int(reading.clipped)
+        e1, e2 = c * dx + s * dy, c * dy - s * dx
+        recess = (0.0, 0.0)
+        seam = truth.seam
+        if isinstance(seam, DeviatedSeam) and seam.gaps:  # where each roller meets the wall
+            foot = float(seam.drawing_arc_length(float(true.arc_length))) - (
+                e1 * math.cos(e4) + e2 * math.sin(e4)
+            )
+            a, diameter = 0.5 * self.sensor.baseline, self.sensor.diameter
+            recess = (
+                roller_recess(foot + a, seam.gaps, diameter),
+                roller_recess(foot - a, seam.gaps, diameter),
+            )
+        reading = self.sensor.measure(e1, e2, e4, curvature=curvature, arc_length=float(true.arc_length),
+                                      recess=recess)  # fmt: skip
+        self.clipped, self.on_gap = reading.clipped, reading.on_gap
+        self.coasting = reading.on_gap == BOTH_DROPPED
         self._reference = self.drawing.reference(truth.time)
         self._errors = (reading.e1, reading.e2, reading.e4)
 
@@ -182,40 +216,70 @@ class RollerStage(SeamStage):
         belief.reference = self._reference
         belief.errors = self._errors
 
-    def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
-        """The base summary, and how often a roller left its stroke."""
-        super().summarize(columns, summary)
-        summary["seam_rollers_clipped"] = self.clipped
+    def row(self) -> tuple[float, ...]:
+        """The base row, whether a roller left its stroke, and how the rollers meet a gap."""
+        return (*self._row, 1.0 if self.clipped else 0.0, float(self.on_gap))
 
-    def metadata(self) -> Mapping[str, object]:
+    def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
+        """The base summary, ``rollers_clipped_count`` (samples a roller left its stroke), gap samples."""
+        super().summarize(columns, summary)
+        summary["rollers_clipped_count"] = int(np.count_nonzero(columns["rollers_clipped"]))
+        gap = columns["rollers_on_gap"]
+        summary["rollers_bridging_samples"] = int(np.count_nonzero(gap == BRIDGING))
+        summary["rollers_dropped_samples"] = int(np.count_nonzero(gap >= ONE_DROPPED))
+
+    def settings(self) -> dict[str, object]:
         """The rollers' settings."""
         r = self.template
-        return {**super().metadata(), "baseline": r.baseline, "stroke": r.stroke, "noise_std": r.noise_std}
+        figures = {
+            "baseline": r.baseline,
+            "stroke": r.stroke,
+            "noise_std": r.noise_std,
+            "diameter": r.diameter,
+        }
+        return {**super().settings(), **figures}
 
 
 class LaserStage(SeamStage):
     """``laser``: a laser line scanner ahead of the torch and the believed seam built from it.
 
-    The readings are mapped through the platform's odometry: the true pose's increments
-    (ideal wheel odometry; the platform is the plant's, so odometry is exact here).
+    The readings are mapped through the platform's odometry (:class:`~wmm.sensors.WheelOdometry`:
+    dead reckoning from the wheel encoders, its error growing with the travel): the
+    scanner's pose at an exposure is the believed platform pose carrying the torch
+    where the arm holds it. The believed seam is thus in the odometry's frame, and so is
+    the platform as it believes itself; the controller gets the believed reference
+    placed in the world by the same offset (true pose times believed pose inverse),
+    which gives it the believed seam *relative to itself*, all that dead reckoning
+    knows: what the odometry drifted between a point's exposure and now (over the lead)
+    shows, the drift before does not (:func:`~wmm.sensors.odometry.lead_error`).
 
     Args:
         drawing: the seam as drawn.
         scanner: the scanner (copied for the run); the defaults if None.
         window: the tracker's fit half-width [m].
         lost_limit: blind distance after which the seam is lost [m].
+        gate: the tracker's outlier gate on the vertical residual [m]
+            (:data:`~wmm.sensors.seam_tracker.DEFAULT_GATE`), None to take every reading.
+        odometry: the platform's odometry (copied for the run); the default wheel
+            odometry if None, :meth:`WheelOdometry.ideal` for the true pose.
     """
 
     kind = "laser"
+    columns = (*_COLUMNS, _REJECTED, *_ODOMETRY)
 
     def __init__(self, drawing: Seam, scanner: LaserScanner | None = None, *, window: float | None = None,
-                 lost_limit: float | None = None) -> None:  # fmt: skip
+                 lost_limit: float | None = None, gate: float | None = DEFAULT_GATE,
+                 odometry: WheelOdometry | None = None) -> None:  # fmt: skip
         super().__init__(drawing)
         self.template = scanner if scanner is not None else LaserScanner()
+        self.odometry_template = odometry if odometry is not None else WheelOdometry()
+        self.odometry = copy.deepcopy(self.odometry_template)
+        self._drift = (0.0, 0.0)
         options = {k: v for k, v in (("window", window), ("lost_limit", lost_limit)) if v is not None}
-        self.tracker = SeamTracker(drawing, **options)
+        self.tracker = SeamTracker(drawing, gate=gate, **options)
         self.scanner = copy.deepcopy(self.template)
         self.lost_at: float | None = None
+        self.rejected = 0
 
     def reset(self, truth: Truth, belief: Belief) -> None:
         """Copy and reseed the scanner, empty the tracker."""
@@ -223,40 +287,99 @@ class LaserStage(SeamStage):
         self.scanner.reset()
         self.tracker.reset()
         self.lost_at = None
+        self.rejected = 0
+        x_c, y_c, c, s = truth.state.planar_pose()
+        params = truth.state.robot.params
+        self.odometry = copy.deepcopy(self.odometry_template)
+        self.odometry.reset(
+            (x_c, y_c, math.atan2(s, c)), radius=float(params["r"]), half_track=float(params["b"])
+        )
+        self._drift = (0.0, 0.0)
         self._reference: SeamReference = self.tracker.reference(0.0)
 
     def measure(self, truth: Truth, belief: Belief) -> None:
         """Scan, map the due readings into the world, and rebuild the believed reference."""
         state = truth.state
-        _, _, c, s = state.planar_pose()
+        x_c, y_c, c, s = state.planar_pose()
+        phi = math.atan2(s, c)
         torch = state.torch_xyz()
+        believed = self.odometry.update(x_c, y_c, phi)
+        xb, yb, phib = believed
+        cb, sb = math.cos(phib), math.sin(phib)
+        dx, dy = torch[0] - x_c, torch[1] - y_c
+        ahead, left = c * dx + s * dy, c * dy - s * dx  # the torch in the platform's frame
         lead = self.scanner.lead
-        pose = ScanPose((torch[0] + lead * c, torch[1] + lead * s, torch[2]), math.atan2(s, c))
+        pose = ScanPose(
+            (xb + cb * (ahead + lead) - sb * left, yb + sb * (ahead + lead) + cb * left, torch[2]), phib
+        )
+        self._drift = (math.hypot(xb - x_c, yb - y_c), law.wrap_angle(phib - phi))
         tracker = self.tracker
         hint = float(truth.reference.arc_length)  # which turn of a circle the torch is on
-        scan = self.scanner.scan(truth.time, np.array(torch), pose.heading, truth.seam, pose=pose, hint=hint)
+        scan = self.scanner.scan(truth.time, np.array(torch), phi, truth.seam, pose=pose, hint=hint)
+        rejected = tracker.rejected
         for reading in scan:
             tracker.add(reading)
+        self.rejected = tracker.rejected - rejected
         self.blind = tracker.blind
         if tracker.lost:
             self.lost_at = tracker.last_seen
             tracker.check()
-        self._reference = tracker.reference(truth.time)
+        self._reference = rebase(tracker.reference(truth.time), believed, (x_c, y_c, phi))
         self.coasting = tracker.coasting
 
     def hold(self, belief: Belief) -> None:
         """Track the believed seam."""
         belief.reference = self._reference
 
+    def row(self) -> tuple[float, ...]:
+        """The base row, the readings the tracker's gate rejected at this sample, the odometry's drift."""
+        return (*self._row, float(self.rejected), *self._drift)
+
     def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
-        """The base summary, and where the seam was lost (the drawing's arc length [m]), if it was."""
+        """The base summary, where the seam was lost (drawing's arc length [m]), the rejected readings."""
         super().summarize(columns, summary)
         summary["seam_lost_at"] = self.lost_at
+        summary["seam_rejected_readings"] = int(np.sum(columns["seam_rejected"]))
 
-    def metadata(self) -> Mapping[str, object]:
-        """The scanner's and the tracker's settings."""
-        tracker = {"window": self.tracker.window, "lost_limit": self.tracker.lost_limit}
-        return {**super().metadata(), "scanner": self.template.settings(), "tracker": tracker}
+    def settings(self) -> dict[str, object]:
+        """The scanner's, the tracker's and the odometry's settings."""
+        t = self.tracker
+        tracker = {"window": t.window, "lost_limit": t.lost_limit, "gate": t.gate, "gate_span": t.gate_span}
+        odometry = self.odometry.settings()
+        return {
+            **super().settings(),
+            "scanner": self.template.settings(),
+            "tracker": tracker,
+            "odometry": odometry,
+        }
+
+
+def rebase(
+    reference: SeamReference, believed: tuple[float, float, float], true: tuple[float, float, float]
+) -> SeamReference:
+    """``reference``, in the odometry's frame, placed in the world as the platform sees it.
+
+    The planar motion taking the ``believed`` platform pose (x, y, phi) onto the ``true``
+    one: the reference keeps its place relative to the platform. The same reference when
+    the two poses are equal.
+    """
+    if believed == true:
+        return reference
+    turn = true[2] - believed[2]
+    c, s = math.cos(turn), math.sin(turn)
+    px, py, pz = reference.position.tolist()
+    px, py = px - believed[0], py - believed[1]
+    position = np.array([true[0] + c * px - s * py, true[1] + s * px + c * py, pz])
+
+    def rotated(v: np.ndarray) -> np.ndarray:
+        x, y, z = v.tolist()
+        return np.array([c * x - s * y, s * x + c * y, z])
+
+    velocity, acceleration = rotated(reference.velocity), rotated(reference.acceleration)
+    heading = float(reference.heading) + turn
+    return replace(
+        reference, position=position, velocity=velocity, acceleration=acceleration, heading=heading
+    )
 
 
 def normal_plane_error(torch: tuple[float, float, float], reference: SeamReference) -> tuple[float, float]:
@@ -297,14 +420,18 @@ def seam_stage(kind: str, drawing: Seam, *, scanner: LaserScanner | None = None,
     raise ParameterError("seam_sensor", kind, "one of " + ", ".join(SEAM_SENSORS))
 
 
-def seam_stages(scenario: Scenario) -> tuple[SeamStage, ...]:
-    """The scenario's seam sensing stage; none for an ideal sensor on a seam drawn exactly.
+def seam_stages(
+    scenario: Scenario, *, kind: str | None = None, rollers: RollerSensor | None = None
+) -> tuple[SeamStage, ...]:
+    """The seam stage of ``kind`` (the scenario's if None); none for an ideal sensor on a seam drawn exactly.
 
-    (So that a run without deviations and sensors keeps its record's columns.)
+    (So that a run without deviations and sensors keeps its record's columns.) ``rollers``
+    is the ``"rollers"`` sensor (the defaults if None; the emulated experiment's are its settings').
     """
-    if scenario.drawing is None and scenario.seam_sensor == "ideal":
+    kind = scenario.seam_sensor if kind is None else kind
+    if scenario.drawing is None and kind == "ideal":
         return ()
-    return (seam_stage(scenario.seam_sensor, scenario.drawn_seam, scanner=scenario.laser_scanner),)
+    return (seam_stage(kind, scenario.drawn_seam, scanner=scenario.laser_scanner, rollers=rollers),)
 
 
 def with_seam_deviation(
