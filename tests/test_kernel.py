@@ -121,6 +121,7 @@ def _workload() -> None:
 
     straight = preset("straight", duration=0.05)
     simulate(straight)
+    simulate(straight.with_changes(seam_sensor="laser"))  # the laser's odometry
     simulate(preset("arc", duration=0.05), QPController(QPSettings.lever_arm_aware()))
     run_experiment(straight)
     simulate_batch([straight])
