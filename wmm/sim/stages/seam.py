@@ -22,9 +22,10 @@ through its sensor, every controller on the same protocol (it gets
   where the seam was last seen).
 
 Every stage records the believed seam point (``seam_x``, ``seam_y``, ``seam_z``) and
-the torch's error to the true seam in the plane normal to it (``seam_error_lateral``
-along the true seam's horizontal normal, left positive; ``seam_error_vertical`` along
-U = T x N), and puts their RMS and peak after the first 10 s in the summary.
+the torch's error to the true seam in the plane normal to it at the torch's foot (the
+true seam's point nearest the torch; ``seam_error_lateral`` along the seam's
+horizontal normal, left positive; ``seam_error_vertical`` along U = T x N), and puts
+their RMS and peak after the first 10 s in the summary.
 """
 
 from __future__ import annotations
@@ -40,7 +41,9 @@ from wmm import law
 from wmm.exceptions import ParameterError
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import parse_seam_deviation
+from wmm.paths.frames import dot
 from wmm.paths.reference import SeamReference
+from wmm.paths.sampled import SampledSeam
 from wmm.paths.seam import Seam
 from wmm.sensors.laser_scanner import LaserScanner
 from wmm.sensors.odometry import WheelOdometry
@@ -93,6 +96,8 @@ class SeamStage(Stage):
         self.drawing = drawing
         self._row: tuple[float, ...] = (math.nan,) * len(_COLUMNS)
         self.coasting, self.blind = False, 0.0
+        self._table: SampledSeam | None = None  # the true seam, sampled for the torch's foot
+        self._foot = 0
 
     def sense(self, truth: Truth, belief: Belief) -> None:
         """Write the belief's reference (and errors) from the sensor; record the torch's error."""
@@ -101,8 +106,26 @@ class SeamStage(Stage):
         self.hold(belief)
         reference = belief.reference
         x, y, z = reference.position.tolist()
-        lateral, vertical = normal_plane_error(truth.state.torch_xyz(), truth.reference)
+        lateral, vertical = self.torch_error(truth)
         self._row = (x, y, z, lateral, vertical, 1.0 if self.coasting else 0.0, self.blind)
+
+    def torch_error(self, truth: Truth) -> tuple[float, float]:
+        """The torch's offset from the true seam's point nearest it: (along N, along U) [m].
+
+        The foot of the torch on the true seam (a projection on a table of it,
+        :class:`~wmm.paths.sampled.SampledSeam`), not the reference the schedule reached:
+        a torch welding the seam a little off its schedule (odometry, a held reading)
+        is on the seam, and on a 150 mm arc 10 mm along the seam is 0.3 mm across it.
+        """
+        torch = truth.state.torch_xyz()
+        table = self._table
+        if table is None or table.seam is not truth.seam or truth.time == 0.0:
+            table = self._table = SampledSeam(truth.seam)
+            self._foot = table.crossing(torch, None, table.index_near(float(truth.reference.arc_length)))[1]
+        u, self._foot = table.crossing(torch, None, self._foot)
+        point, normal, up = table.interpolate(u, self._foot)
+        d = (torch[0] - point[0], torch[1] - point[1], torch[2] - point[2])
+        return dot(d, normal), dot(d, up)
 
     def measure(self, truth: Truth, belief: Belief) -> None:
         """Read the sensor at a control instant (the ideal sensor: nothing to read)."""
@@ -380,26 +403,6 @@ def rebase(
     return replace(
         reference, position=position, velocity=velocity, acceleration=acceleration, heading=heading
     )
-
-
-def normal_plane_error(torch: tuple[float, float, float], reference: SeamReference) -> tuple[float, float]:
-    """The torch's offset from the true seam in the plane normal to it: (along N, along U) [m].
-
-    The offset from the reference point with its component along the seam's tangent
-    removed; N is the horizontal normal (left of the travel), U = T x N. Exact to the
-    along-seam offset squared times the curvature over 2.
-    """
-    vx, vy, vz = reference.velocity.tolist()
-    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
-    tx, ty, tz = vx / speed, vy / speed, vz / speed
-    px, py, pz = reference.position.tolist()
-    dx, dy, dz = torch[0] - px, torch[1] - py, torch[2] - pz
-    along = dx * tx + dy * ty + dz * tz
-    dx, dy, dz = dx - along * tx, dy - along * ty, dz - along * tz
-    h = math.hypot(tx, ty)
-    nx, ny = -ty / h, tx / h
-    ux, uy, uz = -tz * ny, tz * nx, tx * ny - ty * nx  # T x N with N = (nx, ny, 0)
-    return dx * nx + dy * ny, dx * ux + dy * uy + dz * uz
 
 
 def seam_stage(kind: str, drawing: Seam, *, scanner: LaserScanner | None = None,
