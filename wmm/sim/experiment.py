@@ -100,10 +100,10 @@ def run_experiment(
     Raises:
         TypeError: a ``scenario``, ``controller`` or ``robot`` of the wrong type.
         ParameterError: a period the integration step does not divide, a start outside
-            the joint limits, or (with ``scenario.saturate``) rate limits the supply cannot reach.
+            the joint limits, (with ``scenario.saturate``) rate limits the supply cannot
+            reach, or a scenario whose ``seam_sensor`` is neither ``"ideal"`` nor the settings'.
         UnreachablePose: a seam that starts out of the arm's reach.
         SimulationError: the run diverged or reached the seam's end (``partial`` holds the record).
-        ParameterError: also a scenario whose ``seam_sensor`` is neither ``"ideal"`` nor the settings'.
         ArmNotSupported: a scenario or robot with another arm than the thesis's (the
             emulation models its three potentiometers and motors).
     """
