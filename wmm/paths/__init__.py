@@ -7,10 +7,12 @@ reference (position, velocity, heading phi_r, horizontal speed v_r, turn rate w_
 a smooth seam through measured points: :class:`SplineSeam`. The seam as it is, not as
 it was drawn: :class:`DeviatedSeam` (a drawing displaced across and up by deviation
 profiles, :func:`parse_seam_deviation`, :func:`fitup_profile`), with the :class:`Gap`
-and :class:`TackWeld` a sensor sees on it.
+and :class:`TackWeld` a sensor sees on it. :meth:`Seam.closest` follows the point of a
+seam closest to a moving point (a torch tip), sample after sample (:class:`SeamPoint`).
 """
 
 from wmm.paths.arc import ArcSeam
+from wmm.paths.closest import SeamPoint
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import SeamDeviation, parse_seam_deviation
 from wmm.paths.features import Gap, TackWeld
@@ -29,6 +31,7 @@ __all__ = [
     "Seam",
     "SeamDeviation",
     "SeamGeometry",
+    "SeamPoint",
     "SeamReference",
     "SplineSeam",
     "StraightSeam",

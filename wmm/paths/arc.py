@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths._checks import as_point, turn_sign
+from wmm.paths.closest import SeamPoint, Vec3
 from wmm.paths.seam import FloatArray, Seam, SeamGeometry
+
+_CLOSED_FORM_TURN = 1.0  # [rad] from the guess: Newton steps from within it reach the same root
 
 
 @dataclass(frozen=True, eq=False)
@@ -36,6 +39,7 @@ class ArcSeam(Seam):
     speed: float
     turn: str = "right"
     angle: float | None = None
+    _centre_xyz: Vec3 = field(init=False, repr=False)  # :attr:`centre` in floats, for the closed forms
 
     def __init__(
         self,
@@ -59,6 +63,8 @@ class ArcSeam(Seam):
         object.__setattr__(self, "speed", check_positive("speed", speed))
         object.__setattr__(self, "turn", turn)
         object.__setattr__(self, "angle", angle)
+        x, y, z = self.centre.tolist()
+        object.__setattr__(self, "_centre_xyz", (x, y, z))
 
     @property
     def length(self) -> float:
@@ -106,3 +112,34 @@ class ArcSeam(Seam):
         ends = np.array([0.0, self.length])
         distances = np.linalg.norm(self._geometry(ends).position - q, axis=1)
         return float(ends[np.argmin(distances)])
+
+    def _closest(self, point: Vec3, guess: float) -> SeamPoint:
+        """The closest point in closed form: the guess turned by the angle to the point, clipped to the ends.
+
+        The nearest point of the circle seen from above is where the radius points at
+        the point; of its laps, the one within half a turn of the guess. Farther than
+        ``_CLOSED_FORM_TURN`` from the guess (or right above the centre) Newton steps may
+        end elsewhere (another lap, or the global search), so the generic search answers.
+        """
+        sign, radius = self.sign, self.radius
+        ox, oy = point[0] - self._centre_xyz[0], point[1] - self._centre_xyz[1]
+        if math.hypot(ox, oy) > 1e-9 * radius:
+            here = self.heading + sign * guess / radius  # the tangent's heading at the guess
+            there = math.atan2(sign * ox, -sign * oy)  # the centre-to-point radius is sign (sin h, -cos h)
+            turn = (there - here + math.pi) % (2.0 * math.pi) - math.pi
+            if abs(turn) < _CLOSED_FORM_TURN:
+                return self._point(min(max(guess + sign * radius * turn, 0.0), self.length))
+        return super()._closest(point, guess)
+
+    def _point(self, s: float) -> SeamPoint:
+        sign, radius = self.sign, self.radius
+        h = self.heading + sign * s / radius
+        cos_h, sin_h = math.cos(h), math.sin(h)
+        cx, cy, cz = self._centre_xyz
+        curvature = sign / radius
+        return SeamPoint(
+            s,
+            (cx + sign * radius * sin_h, cy - sign * radius * cos_h, cz),
+            (cos_h, sin_h, 0.0),
+            (-curvature * sin_h, curvature * cos_h, 0.0),
+        )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -11,6 +12,7 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths._checks import as_point, as_points, horizontal_fraction_ok, turn_sign
+from wmm.paths.closest import SeamPoint, Vec3
 from wmm.paths.seam import FloatArray, Seam, SeamGeometry, heading_near
 
 _STRAIGHT = 1e-12  # [rad] below this turn a vertex needs no fillet
@@ -41,6 +43,9 @@ class PolylineSeam(Seam):
     _axis_v: FloatArray = field(init=False, repr=False)  # (p, 3) tangent at the piece start
     _starts: FloatArray = field(init=False, repr=False)  # (p + 1,) arc length [m]
     _headings: FloatArray = field(init=False, repr=False)  # (p,) unwrapped start heading [rad]
+    _piece_floats: tuple[list[float], list[bool], list[tuple[Vec3, Vec3, Vec3]]] = field(
+        init=False, repr=False
+    )  # _starts, _is_arc and (origin, axis_u, axis_v) in floats, for _point
 
     def __init__(self, points: npt.ArrayLike, speed: float, *, corner_radius: float) -> None:
         """Check the polyline and build its pieces (lines and arcs)."""
@@ -117,6 +122,11 @@ class PolylineSeam(Seam):
         object.__setattr__(self, "_axis_v", axis_v)
         object.__setattr__(self, "_starts", starts)
         object.__setattr__(self, "_headings", np.array(headings))
+        floats = [
+            (tuple(o), tuple(u), tuple(v))
+            for o, u, v in zip(origin.tolist(), axis_u.tolist(), axis_v.tolist(), strict=True)
+        ]
+        object.__setattr__(self, "_piece_floats", (starts.tolist(), is_arc.tolist(), floats))
 
     @property
     def length(self) -> float:
@@ -139,6 +149,25 @@ class PolylineSeam(Seam):
         tangent_rate2 = np.where(arc, -tangent / radius**2, 0.0)
         heading = heading_near(self._headings[piece], tangent)
         return SeamGeometry(position, tangent, tangent_rate, tangent_rate2, heading)
+
+    def _point(self, s: float) -> SeamPoint:
+        """:meth:`_geometry` at one arc length in floats (the generic closest-point search's)."""
+        starts, is_arc, floats = self._piece_floats
+        piece = min(max(bisect_right(starts, s) - 1, 0), len(is_arc) - 1)
+        ds = s - starts[piece]
+        (ox, oy, oz), (ux, uy, uz), (vx, vy, vz) = floats[piece]
+        if not is_arc[piece]:
+            return SeamPoint(s, (ox + ds * vx, oy + ds * vy, oz + ds * vz), (vx, vy, vz), (0.0, 0.0, 0.0))
+        radius = self.corner_radius
+        angle = ds / radius
+        c, n = math.cos(angle), math.sin(angle)
+        ix, iy, iz = -(c * ux + n * vx), -(c * uy + n * vy), -(c * uz + n * vz)  # towards the centre
+        return SeamPoint(
+            s,
+            (ox - radius * ix, oy - radius * iy, oz - radius * iz),
+            (-n * ux + c * vx, -n * uy + c * vy, -n * uz + c * vz),
+            (ix / radius, iy / radius, iz / radius),
+        )
 
     def _project_guesses(self) -> FloatArray:
         per_piece = [np.linspace(a, b, 33) for a, b in zip(self._starts[:-1], self._starts[1:], strict=True)]

@@ -11,12 +11,15 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError
 from wmm.paths._checks import as_point
+from wmm.paths.closest import SeamPoint, Vec3, as_guess, as_xyz
 from wmm.paths.frames import components, heading_rates
 from wmm.paths.reference import FloatOrArray, SeamReference
 
 FloatArray = npt.NDArray[np.float64]
 
 _ROUND_OFF = 1e-12  # relative slack past the end, for times such as 100 * 0.1 s
+_NEWTON_STEPS = 50  # of the generic closest-point search at most (a smooth seam converges in 3 to 5)
+_TINY_STEP = 1e-9  # [m] below this the search's last step moves its answer to first order
 
 
 class SeamGeometry(NamedTuple):
@@ -158,6 +161,64 @@ class Seam(ABC):
             step = s - f / df if df > 0.0 else math.nan
             s = step if lo < step < hi else 0.5 * (lo + hi)
         return s
+
+    def closest(self, point: npt.ArrayLike, guess: float = 0.0) -> SeamPoint:
+        """The seam point closest to ``point`` [m], followed from the arc length ``guess`` [m].
+
+        A local search, meant to be called sample after sample with the last answer
+        as the guess: it finds the nearest point on the stretch of seam the guess is
+        on, so the laps of an endless arc keep counting arc length, and a point behind
+        the start or past the end gets that end (:mod:`wmm.paths.closest`). Straight
+        seams and arcs answer in closed form, any other seam by Newton steps from the
+        guess (with :meth:`project`, the global search, where a step cannot be taken).
+
+        Args:
+            point: the point (3,) [m], world frame: an array or three numbers.
+            guess: an arc length near the answer [m], clipped to [0, length].
+
+        Returns:
+            The arc length of the closest point and the seam there, in floats.
+
+        Raises:
+            ParameterError: a point that is not three finite numbers, or a guess that
+                is not a finite number.
+        """
+        return self._closest(as_xyz("point", point), as_guess(guess, self.length))
+
+    def _closest(self, point: Vec3, guess: float) -> SeamPoint:
+        """:meth:`closest` of checked floats, ``guess`` in [0, length]: the generic Newton search.
+
+        Newton steps on (c(s) - p) . t(s) = 0 (:mod:`wmm.paths.closest`), each on
+        :meth:`_point`; override with a closed form.
+        """
+        px, py, pz = point
+        length = self.length
+        s = guess
+        for _ in range(_NEWTON_STEPS):
+            here = self._point(s)
+            (cx, cy, cz), (tx, ty, tz), (rx, ry, rz) = here.position, here.tangent, here.tangent_rate
+            ox, oy, oz = cx - px, cy - py, cz - pz
+            slope = 1.0 + ox * rx + oy * ry + oz * rz
+            if slope <= 0.0:  # no step to take from here: the global search
+                return self._point(self.project(point))
+            new = min(max(s - (ox * tx + oy * ty + oz * tz) / slope, 0.0), length)
+            if new == s:
+                return here
+            step = new - s
+            if abs(step) < _TINY_STEP:  # move by the step to first order (an error of curvature x 1e-18 m)
+                ux, uy, uz = tx + step * rx, ty + step * ry, tz + step * rz
+                norm = math.sqrt(ux * ux + uy * uy + uz * uz)
+                moved = (cx + step * tx, cy + step * ty, cz + step * tz)
+                return SeamPoint(new, moved, (ux / norm, uy / norm, uz / norm), here.tangent_rate)
+            s = new
+        return self._point(s)
+
+    def _point(self, s: float) -> SeamPoint:
+        """The seam at arc length s [m] in [0, length] in floats (from :meth:`_geometry`, or closed form)."""
+        g = self._geometry(np.array([s]))
+        (px, py, pz), (tx, ty, tz) = g.position[0].tolist(), g.tangent[0].tolist()
+        rx, ry, rz = g.tangent_rate[0].tolist()
+        return SeamPoint(s, (px, py, pz), (tx, ty, tz), (rx, ry, rz))
 
     def _project_guesses(self) -> FloatArray:
         """Arc lengths [m] sampled by :meth:`project`; override for unbounded seams."""

@@ -10,6 +10,7 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths._checks import as_point, optional_length
+from wmm.paths.closest import SeamPoint, Vec3
 from wmm.paths.seam import FloatArray, Seam, SeamGeometry
 
 
@@ -34,6 +35,8 @@ class StraightSeam(Seam):
     speed: float
     slope: float = field(default=0.0, kw_only=True)
     length: float = field(default=math.inf, kw_only=True)
+    _start_xyz: Vec3 = field(init=False, repr=False)  # ``start`` in floats, for the per-sample closed forms
+    _direction_xyz: Vec3 = field(init=False, repr=False)  # :attr:`direction` in floats
 
     def __init__(
         self,
@@ -54,6 +57,10 @@ class StraightSeam(Seam):
         object.__setattr__(self, "speed", check_positive("speed", speed))
         object.__setattr__(self, "slope", slope)
         object.__setattr__(self, "length", optional_length("length", length))
+        x, y, z = self.start.tolist()
+        object.__setattr__(self, "_start_xyz", (x, y, z))
+        x, y, z = self.direction.tolist()
+        object.__setattr__(self, "_direction_xyz", (x, y, z))
 
     @property
     def direction(self) -> FloatArray:
@@ -76,3 +83,13 @@ class StraightSeam(Seam):
         """Arc length [m] of the seam point closest to a 3D point [m] (closed form)."""
         q = as_point("point", point)
         return float(np.clip((q - self.start) @ self.direction, 0.0, self.length))
+
+    def _closest(self, point: Vec3, guess: float) -> SeamPoint:
+        """The closest point in closed form: the projection on the line, clipped to the ends."""
+        (px, py, pz), (sx, sy, sz), (dx, dy, dz) = point, self._start_xyz, self._direction_xyz
+        along = (px - sx) * dx + (py - sy) * dy + (pz - sz) * dz
+        return self._point(min(max(along, 0.0), self.length))
+
+    def _point(self, s: float) -> SeamPoint:
+        (sx, sy, sz), (dx, dy, dz) = self._start_xyz, self._direction_xyz
+        return SeamPoint(s, (sx + s * dx, sy + s * dy, sz + s * dz), (dx, dy, dz), (0.0, 0.0, 0.0))
