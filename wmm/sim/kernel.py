@@ -171,13 +171,15 @@ class Kernel:
     def _record(self, j: int, cmd: Command, q: np.ndarray, s: float) -> None:
         a, n = cmd.arm_rates.tolist(), cmd.wheel_rates.tolist()
         velocity = self.plant.velocity(q, s, cmd.v, cmd.w, a, (n[0], n[1]))  # the floor's rates included
-        self.truth.record_time, self.truth.velocity = j * self.grid_dt, velocity  # for metrics stages' rows
+        tip_velocity = self.state.jacobian()[:3] @ velocity  # once, for the record and the metrics stages
+        truth = self.truth
+        truth.record_time, truth.velocity, truth.tip_velocity = j * self.grid_dt, velocity, tip_velocity
         extra: tuple[float, ...] = ()
         for stage in self.stages:
             extra += stage.row()
         extra += self.actuation.row()
         self.recorder.record(j * self.grid_dt, self.state, self.refs[j], cmd, velocity,
-                             self.belief.terrain_estimate, extra)  # fmt: skip
+                             self.belief.terrain_estimate, extra, torch_velocity=tip_velocity)  # fmt: skip
 
     # -- the loops --------------------------------------------------------------------
 

@@ -90,6 +90,8 @@ class Recorder:
         velocity: np.ndarray,
         believed_terrain: tuple[float, float] = (0.0, 0.0),
         extra: tuple[float, ...] = (),
+        *,
+        torch_velocity: np.ndarray | None = None,
     ) -> None:
         """Append the sample at time t [s]: state, reference, command and the generalised velocity.
 
@@ -102,6 +104,8 @@ class Recorder:
             believed_terrain: (d0 [m], theta1 [rad]) as the controller knows them
                 (``d0_est``, ``theta1_est``).
             extra: the stages' values, in the order of the ``extra`` columns.
+            torch_velocity: the torch tip's world velocity (3,) [m/s], if the caller has
+                it (the tip's Jacobian times ``velocity``); computed if None.
         """
         q = state.q.tolist()
         ix, iy, iyaw, iz, ip = self._q
@@ -110,7 +114,8 @@ class Recorder:
         x_w, y_w, z_w = state.torch_xyz()
         x_r, y_r, z_r = ref.position.tolist()
         e1, e2, e3, P_mx, P_my = law.tracking_errors(c, s, x_c, y_c, x_w, y_w, z_w, x_r, y_r, z_r)  # (2.16)
-        torch_velocity = state.jacobian()[:3] @ velocity
+        if torch_velocity is None:
+            torch_velocity = state.jacobian()[:3] @ velocity
         arm = cmd.arm_rates.tolist()
         left, right = cmd.wheel_rates.tolist()
         dx, dy = x_r - x_w, y_r - y_w

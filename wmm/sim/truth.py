@@ -46,11 +46,13 @@ class Truth:
         record_time: the time of the sample being recorded [s].
         velocity: the generalised velocity (size nv) held from that sample, the floor's
             rates included.
+        tip_velocity: the torch tip's world velocity (3,) [m/s] at that sample (its
+            LOCAL_WORLD_ALIGNED Jacobian times ``velocity``, as the record's ``torch_speed``).
     """
 
     __slots__ = (
         "time", "sample", "state", "s", "reference", "seam", "plant", "v", "w", "period",
-        "record_time", "velocity",
+        "record_time", "velocity", "tip_velocity",
     )  # fmt: skip
 
     def __init__(
@@ -68,3 +70,4 @@ class Truth:
         self.period = period
         self.record_time = 0.0
         self.velocity: np.ndarray | None = None
+        self.tip_velocity: np.ndarray | None = None

@@ -85,12 +85,13 @@ class SeamFrame(NamedTuple):
 def seam_frame(seam: Seam, tips: npt.ArrayLike, *, torch_side: str, start: float = 0.0) -> SeamFrame:
     """The seam frame at the points of ``seam`` closest to the torch tips (n, 3) [m].
 
-    The closest point is followed along the run: Newton steps on
-    (c(s) - p) . t(s) = 0 from the previous sample's arc length (the first from
-    ``start``), clipped to the seam's ends; where a step cannot be taken (a tip beyond
-    the centre of curvature) the seam's global :meth:`~wmm.paths.seam.Seam.project`
-    is used. So a seam that comes back near itself (the laps of an endless arc) keeps
-    counting arc length, and a tip behind the seam's start projects on its start.
+    The closest point is followed along the run (:meth:`~wmm.paths.Seam.closest`
+    from the previous sample's arc length, the first from ``start``): a closed form on
+    straight seams and arcs, else Newton steps on (c(s) - p) . t(s) = 0 clipped to the
+    seam's ends, with the seam's global :meth:`~wmm.paths.Seam.project` where a step
+    cannot be taken (a tip beyond the centre of curvature). So a seam that comes back
+    near itself (the laps of an endless arc) keeps counting arc length, and a tip
+    behind the seam's start projects on its start.
 
     Args:
         seam: the true seam.
@@ -101,41 +102,9 @@ def seam_frame(seam: Seam, tips: npt.ArrayLike, *, torch_side: str, start: float
     points = np.asarray(tips, dtype=float).reshape(-1, 3)
     s = np.empty(points.shape[0])
     previous = float(start)
-    for k, point in enumerate(points):
-        previous = s[k] = _closest(seam, point, previous)
+    for k, point in enumerate(points.tolist()):
+        previous = s[k] = seam.closest(point, previous).s
     return frame_at(seam, s, torch_side=torch_side)
-
-
-def _closest(seam: Seam, point: FloatArray, guess: float) -> float:
-    """The arc length [m] of the seam point closest to ``point``, by Newton steps from ``guess``."""
-    return _closest_geometry(seam, point, guess)[0]
-
-
-def _closest_geometry(seam: Seam, point: FloatArray, guess: float) -> tuple[float, SeamGeometry]:
-    """:func:`_closest` and the seam's geometry there."""
-    s = min(max(guess, 0.0), seam.length)
-    px, py, pz = (float(x) for x in point)
-    for _ in range(50):
-        g = seam._geometry(np.array([s]))
-        (cx, cy, cz), (tx, ty, tz), (rx, ry, rz) = g.position[0], g.tangent[0], g.tangent_rate[0]
-        ox, oy, oz = cx - px, cy - py, cz - pz
-        slope = 1.0 + ox * rx + oy * ry + oz * rz
-        if slope <= 0.0:
-            s = seam.project(point)
-            return s, seam._geometry(np.array([s]))
-        new = min(max(s - (ox * tx + oy * ty + oz * tz) / slope, 0.0), seam.length)
-        if new == s:
-            return s, g
-        step = new - s
-        if abs(step) < 1e-9:  # the answer to curvature x 1e-18 m: move the geometry there to first order
-            tangent = g.tangent + step * g.tangent_rate
-            tangent /= np.linalg.norm(tangent)
-            moved = SeamGeometry(
-                g.position + step * g.tangent, tangent, g.tangent_rate, g.tangent_rate2, g.heading
-            )
-            return new, moved
-        s = new
-    return s, seam._geometry(np.array([s]))
 
 
 def frame_at(seam: Seam, s: npt.ArrayLike, *, torch_side: str) -> SeamFrame:
@@ -323,8 +292,3 @@ def sample_metrics(
         -math.asin(max(-1.0, min(1.0, a_t))),
         speed,
     )
-
-
-def closest_point(seam: Seam, tip: FloatArray, guess: float) -> tuple[float, SeamGeometry]:
-    """The closest point's arc length [m] (followed from ``guess``, see :func:`seam_frame`) and geometry."""
-    return _closest_geometry(seam, tip, guess)

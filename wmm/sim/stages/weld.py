@@ -27,18 +27,17 @@ the kernel's :class:`~wmm.sim.truth.Truth` (filled in place) from :meth:`reset`.
 from __future__ import annotations
 
 import math
-from bisect import bisect_left
 from collections.abc import Mapping
 
 import numpy as np
 
-from wmm.paths.seam import SeamGeometry
+from wmm.paths.closest import SeamPoint
 from wmm.sim.belief import Belief
 from wmm.sim.columns import Column
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
 from wmm.sim.truth import Truth
-from wmm.weld.metrics import closest_point, sample_metrics
+from wmm.weld.metrics import sample_metrics
 from wmm.weld.procedure import WeldingProcedure, default_procedure
 from wmm.weld.report import bands, weld_summary
 from wmm.weld.weaving import weaving_reference
@@ -92,9 +91,10 @@ class WeldStage(Stage):
         self._times: list[float] = []
         self._speeds: list[float] = []
         self._integral: list[float] = []
+        self._window = 1  # index of the first time at or after the heat input window's start
         self._speed_ok = False  # the last row's travel speed and heat input in band
         self._run_start: float | None = None
-        self._cached: tuple[np.ndarray, float, SeamGeometry] | None = None
+        self._cached: tuple[list[float], SeamPoint] | None = None  # the settled rule's closest point
         self.arc_on_time = None
         self.forced = False
 
@@ -150,29 +150,34 @@ class WeldStage(Stage):
         heat = self._heat_input(t, speed)
         if self.arc_on_time is not None and self.procedure.weave.active:
             lateral -= float(self.procedure.weave.offset(t - self.arc_on_time))
-        self._speed_ok = self._in_band("travel_speed", speed) and self._in_band("heat_input", heat)
+        if self.arc_on_time is None:  # what the settled rule reads at the next instant
+            self._speed_ok = self._in_band("travel_speed", speed) and self._in_band("heat_input", heat)
         return (self._s, ctwd, lateral, work, travel, speed, heat)
 
     def _metrics(self, truth: Truth, *, with_speed: bool) -> tuple[float, float, float, float, float]:
         """The metrics of the truth's state: its closest seam point followed from the last row's."""
         state = truth.state
         rotation, tip = state.torch_views()
-        if self._cached is not None and np.array_equal(self._cached[0], state.q):
-            s, g = self._cached[1], self._cached[2]  # the row of the instant just sensed
+        x, y, z = tip.tolist()
+        cached, self._cached = self._cached, None
+        if cached is not None and cached[0] == state.q.tolist():
+            here = cached[1]  # the row of the instant the settled rule just sensed
         else:
-            s, g = closest_point(truth.seam, tip, self._s + self._ds)  # from where the last speed took it
-            self._cached = (state.q.copy(), s, g)
-        self._s_now = s
+            here = truth.seam.closest((x, y, z), self._s + self._ds)  # from where the last speed took it
+        if not with_speed:  # the settled rule: the row of the same instant comes next
+            self._cached = (state.q.tolist(), here)
+        self._s_now = here.s
         velocity = None
         if with_speed:
-            assert truth.velocity is not None
-            jacobian = state.jacobian()  # the tip's, LOCAL_WORLD_ALIGNED
-            velocity = tuple((jacobian[:3] @ truth.velocity).tolist())
-        return sample_metrics(
-            tuple(tip.tolist()), tuple(rotation[:, 2].tolist()), velocity,
-            tuple(g.position[0].tolist()), tuple(g.tangent[0].tolist()), tuple(g.tangent_rate[0].tolist()),
-            torch_side=self._side,
-        )  # fmt: skip
+            tip_velocity = truth.tip_velocity
+            if tip_velocity is None:  # a truth not filled by the kernel
+                assert truth.velocity is not None
+                tip_velocity = state.jacobian()[:3] @ truth.velocity  # LOCAL_WORLD_ALIGNED
+            vx, vy, vz = tip_velocity.tolist()
+            velocity = (vx, vy, vz)
+        ax, ay, az = rotation[:, 2].tolist()
+        return sample_metrics((x, y, z), (ax, ay, az), velocity, here.position, here.tangent,
+                              here.tangent_rate, torch_side=self._side)  # fmt: skip
 
     def _heat_input(self, t: float, speed: float) -> float:
         """The heat input [J/m] at time t [s]: the power over the travel speed's moving mean (trapezoid)."""
@@ -187,7 +192,10 @@ class WeldStage(Stage):
         if span <= 0.0:
             mean = speed
         else:
-            k = max(bisect_left(times, start), 1)  # times[k - 1] < start <= times[k]
+            k = min(max(self._window, 1), len(times) - 1)  # the last row's, as start only grows
+            while times[k] < start:
+                k += 1
+            self._window = k  # times[k - 1] < start <= times[k]
             weight = (start - times[k - 1]) / (times[k] - times[k - 1])
             before = integral[k - 1] + weight * (integral[k] - integral[k - 1])
             mean = (integral[-1] - before) / span
