@@ -68,6 +68,7 @@ def slow_weld_stage(procedure: object, *, planned_duration: float | None = None)
         def reset(self, truth, belief):
             super().reset(truth, belief)
             self._old_cache = None
+            self._times, self._speeds, self._integral = [], [], []
 
         def row(self):
             truth = self._truth

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -9,6 +10,8 @@ import pytest
 from closest_reference import slow_weld_stage
 
 from wmm.control import LyapunovController
+from wmm.exceptions import SimulationError
+from wmm.paths import StraightSeam
 from wmm.sim import Kernel, preset
 from wmm.sim.stages import IdealActuation, TerrainStage, weld_stage
 from wmm.weld import WELD_COLUMNS
@@ -16,13 +19,14 @@ from wmm.weld import WELD_COLUMNS
 DURATION = 7.0  # [s] the default procedure's arc strikes once settled, by 5 s at the latest
 
 
-def _run(robot, scenario, stage):  # noqa: ANN001, ANN202
+def _run(robot, scenario, stage, **options):  # noqa: ANN001, ANN003, ANN202
     kernel = Kernel(
         scenario,
         LyapunovController(scenario.gains),
         robot,
         stages=(TerrainStage(scenario), stage),
         actuation=IdealActuation(),
+        **options,
     )
     return kernel.run()
 
@@ -38,17 +42,51 @@ def _close(a: object, b: object) -> bool:
     return a == b
 
 
-@pytest.mark.parametrize("name", ["straight", "arc", "corner"])
-def test_a_runs_weld_columns_and_report_are_the_slow_stages(robot, name: str) -> None:  # noqa: ANN001
+@pytest.mark.parametrize(
+    ("name", "options"),
+    [
+        ("straight", {}),
+        ("arc", {}),
+        ("corner", {}),
+        ("arc", {"mode": "continuous"}),
+        ("straight", {"record_every_step": True}),
+    ],
+)
+def test_a_runs_weld_columns_and_report_are_the_slow_stages(robot, name: str, options: dict) -> None:  # noqa: ANN001
     scenario = preset(name, robot=robot, duration=DURATION)
-    fast = _run(robot, scenario, weld_stage(scenario))
+    fast = _run(robot, scenario, weld_stage(scenario), **options)
     reference = weld_stage(scenario)
-    slow = _run(
-        robot, scenario, slow_weld_stage(reference.procedure, planned_duration=reference.planned_duration)
-    )
+    slow_stage = slow_weld_stage(reference.procedure, planned_duration=reference.planned_duration)
+    slow = _run(robot, scenario, slow_stage, **options)
     assert fast.summary["weld"]["arc_on"]["time"] is not None  # the arc struck: both paths ran
     for column in WELD_COLUMNS:
         a, b = fast.columns[column], slow.columns[column]
         assert not np.isnan(a).any(), column  # every row measured (heat input is inf at a standstill)
         np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12, err_msg=column)
     assert _close(fast.summary["weld"], slow.summary["weld"])
+
+
+def test_a_stopped_run_has_every_weld_row_measured_and_complete_changes_nothing(robot) -> None:  # noqa: ANN001
+    scenario = preset("straight", robot=robot, duration=DURATION)
+    stages = (TerrainStage(scenario), weld_stage(scenario))
+    kernel = Kernel(
+        scenario, LyapunovController(scenario.gains), robot, stages=stages, actuation=IdealActuation()
+    )
+    full = kernel.run()
+    again = kernel.result(stopped=None)  # complete() a second time: the same columns
+    for column in WELD_COLUMNS:
+        np.testing.assert_array_equal(full.columns[column], again.columns[column])
+    seam = scenario.seam
+    short = dataclasses.replace(scenario, seam=StraightSeam(seam.start, seam.heading, seam.speed, length=0.6))
+    partial = []
+    for stage in (weld_stage(short), slow_weld_stage(stages[1].procedure, planned_duration=DURATION)):
+        with pytest.raises(SimulationError) as stop:
+            _run(robot, short, stage)
+        assert stop.value.partial is not None
+        partial.append(stop.value.partial.columns)
+    assert partial[0]["t"][-1] > 5.5  # stopped at the seam's end, after arc on
+    for column in WELD_COLUMNS:
+        assert not np.isnan(partial[0][column]).any(), column
+        np.testing.assert_allclose(
+            partial[0][column], partial[1][column], rtol=1e-12, atol=1e-12, err_msg=column
+        )

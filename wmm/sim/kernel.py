@@ -268,6 +268,8 @@ class Kernel:
     def result(self, stopped: str | None) -> SimulationResult:
         """The record so far, its summary and metadata."""
         columns = self.recorder.columns()
+        for stage in self.stages:  # the rows a metrics stage measures after the run
+            stage.complete(columns)
         if self.column_order is not None:
             base = {name: columns[name] for name in columns if name not in self.column_order}
             columns = {**base, **{name: columns[name] for name in self.column_order}}

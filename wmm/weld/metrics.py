@@ -109,11 +109,32 @@ def seam_frame(seam: Seam, tips: npt.ArrayLike, *, torch_side: str, start: float
 
 def frame_at(seam: Seam, s: npt.ArrayLike, *, torch_side: str) -> SeamFrame:
     """The seam frame at arc lengths s (n,) [m] (see :class:`SeamFrame`)."""
+    s = np.asarray(s, dtype=float).reshape(-1)
+    geometry: SeamGeometry = seam._geometry(np.clip(s, 0.0, seam.length))
+    return frame_from(s, geometry.position, geometry.tangent, geometry.tangent_rate, torch_side=torch_side)
+
+
+def frame_from(
+    s: npt.ArrayLike,
+    position: npt.ArrayLike,
+    tangent: npt.ArrayLike,
+    tangent_rate: npt.ArrayLike,
+    *,
+    torch_side: str,
+) -> SeamFrame:
+    """The seam frame from the seam's points (n, 3) [m], unit tangents and curvature vectors at s (n,) [m].
+
+    Args:
+        s: arc lengths [m].
+        position: the seam's points there [m].
+        tangent: its unit tangents [-].
+        tangent_rate: its curvature vectors dt/ds [1/m].
+        torch_side: ``"right"`` or ``"left"`` of the path: the wall's side.
+    """
     if torch_side not in ("right", "left"):
         raise ParameterError("torch_side", torch_side, "'right' or 'left'")
     s = np.asarray(s, dtype=float).reshape(-1)
-    geometry: SeamGeometry = seam._geometry(np.clip(s, 0.0, seam.length))
-    t = geometry.tangent
+    t = np.asarray(tangent, dtype=float).reshape(-1, 3)
     left = np.stack((-t[:, 1], t[:, 0], np.zeros(t.shape[0])), axis=1)
     left /= np.linalg.norm(left, axis=1, keepdims=True)
     wall_normal = left if torch_side == "right" else -left
@@ -121,7 +142,8 @@ def frame_at(seam: Seam, s: npt.ArrayLike, *, torch_side: str) -> SeamFrame:
     up[:, 2] = 1.0
     up -= t[:, 2:3] * t
     up /= np.linalg.norm(up, axis=1, keepdims=True)
-    return SeamFrame(s, geometry.position, t, geometry.tangent_rate, wall_normal, up)
+    point = np.asarray(position, dtype=float).reshape(-1, 3)
+    return SeamFrame(s, point, t, np.asarray(tangent_rate, dtype=float).reshape(-1, 3), wall_normal, up)
 
 
 def nominal_axis(frame: SeamFrame, work_angle: float, travel_angle: float) -> FloatArray:
@@ -280,11 +302,7 @@ def sample_metrics(
     lx, ly, lz = a_u * wx - a_w * ux, a_u * wy - a_w * uy, -a_w * uz
     cx, cy, cz = ty * az - tz * ay, tz * ax - tx * az, tx * ay - ty * ax  # t x a
     work = math.asin(min(abs(cx * wx + cy * wy) / math.sqrt(cx * cx + cy * cy + cz * cz), 1.0))
-    speed = math.nan
-    if velocity is not None:
-        d_rate = (tip[0] - point[0]) * tangent_rate[0] + (tip[1] - point[1]) * tangent_rate[1]
-        d_rate += (tip[2] - point[2]) * tangent_rate[2]
-        speed = (velocity[0] * tx + velocity[1] * ty + velocity[2] * tz) / (1.0 - d_rate)
+    speed = math.nan if velocity is None else sample_travel_speed(tip, velocity, point, tangent, tangent_rate)
     return (
         -(dx * nx + dy * ny + dz * nz),
         dx * lx + dy * ly + dz * lz,
@@ -292,3 +310,16 @@ def sample_metrics(
         -math.asin(max(-1.0, min(1.0, a_t))),
         speed,
     )
+
+
+def sample_travel_speed(
+    tip: tuple[float, float, float],
+    velocity: tuple[float, float, float],
+    point: tuple[float, float, float],
+    tangent: tuple[float, float, float],
+    tangent_rate: tuple[float, float, float],
+) -> float:
+    """One sample's :func:`travel_speed` [m/s] in plain floats (the arguments as :func:`sample_metrics`'s)."""
+    d_rate = (tip[0] - point[0]) * tangent_rate[0] + (tip[1] - point[1]) * tangent_rate[1]
+    d_rate += (tip[2] - point[2]) * tangent_rate[2]
+    return (velocity[0] * tangent[0] + velocity[1] * tangent[1] + velocity[2] * tangent[2]) / (1.0 - d_rate)

@@ -12,7 +12,8 @@ Every control period the kernel (:mod:`wmm.sim.kernel`) calls, in a fixed order:
 4. the recorder, which appends the base columns and each stage's :meth:`Stage.row`
    (then the actuation's).
 
-After the run each stage's :meth:`Stage.summarize` may add keys to the summary,
+After the run (or its stop) each stage's :meth:`Stage.complete` may fill in the
+rows of its own columns it left to then, :meth:`Stage.summarize` may add keys to the summary,
 and :meth:`Stage.metadata` goes into the result's metadata under the stage's
 name. A stage that raises a :class:`~wmm.exceptions.WmmError` (an unusable
 estimate, a lost seam) stops the run with a
@@ -63,6 +64,16 @@ class Stage:
     def metadata(self) -> Mapping[str, object]:
         """The stage's settings, JSON types only, for the result's metadata."""
         return {}
+
+    def complete(self, columns: dict[str, np.ndarray]) -> None:  # noqa: B027 - optional hook
+        """Fill in, after the run and before :meth:`summarize`, the rows :meth:`row` left ``nan``.
+
+        For a metrics stage whose values nothing reads during the run (the weld's
+        after arc on): its rows keep what they need, and it measures them all at
+        once here, writing its own columns of ``columns`` (the record: float arrays,
+        one row a sample) in place. It may be called more than once (a partial record
+        on a stop, then the whole): it must not change the stage.
+        """
 
     def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:  # noqa: B027
         """Add this stage's numbers to ``summary`` after the run (the record's ``columns`` given)."""

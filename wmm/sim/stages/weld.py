@@ -12,13 +12,17 @@ Every control instant, before the controller (:meth:`WeldStage.sense`):
   measured against the centreline (the prototype's rollers) by the same offset, in the
   believed platform frame. Run it after the sensing stages.
 
-Every recorded sample (:meth:`WeldStage.row`) it measures the TRUE torch against
-the TRUE seam (:mod:`wmm.weld.metrics`): ``seam_s``, ``ctwd_error``,
-``lateral_error`` (from the weave's offset after arc on), ``work_angle``,
-``travel_angle``, ``travel_speed`` (of the held command's motion, the floor's
-included) and ``heat_input`` (over the moving mean of the travel speed). After the
-run it adds ``summary["weld"]`` (:func:`~wmm.weld.report.weld_summary`, with the
-arc on as it happened).
+Every recorded sample it measures the TRUE torch against the TRUE seam
+(:mod:`wmm.weld.metrics`): ``seam_s``, ``ctwd_error``, ``lateral_error`` (from the
+weave's offset after arc on), ``work_angle``, ``travel_angle``, ``travel_speed`` (of
+the held command's motion, the floor's included) and ``heat_input`` (over the moving
+mean of the travel speed). Until the arc strikes the settled rule needs them, so
+:meth:`WeldStage.row` measures each sample as it is recorded; from arc on nothing
+reads them during the run, so the row keeps the torch axis and the tip's velocity
+and :meth:`WeldStage.complete` measures those rows after the run, the pose
+vectorised (the same numbers, to round-off, at a fraction of the cost). Then it adds
+``summary["weld"]`` (:func:`~wmm.weld.report.weld_summary`, with the arc on as it
+happened).
 
 The stage reads the truth when the row is taken, after the controller, so it keeps
 the kernel's :class:`~wmm.sim.truth.Truth` (filled in place) from :meth:`reset`.
@@ -27,6 +31,7 @@ the kernel's :class:`~wmm.sim.truth.Truth` (filled in place) from :meth:`reset`.
 from __future__ import annotations
 
 import math
+from array import array
 from collections.abc import Mapping
 
 import numpy as np
@@ -37,12 +42,15 @@ from wmm.sim.columns import Column
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
 from wmm.sim.truth import Truth
-from wmm.weld.metrics import sample_metrics
+from wmm.weld.heat import RunningHeatInput
+from wmm.weld.metrics import frame_from, sample_metrics, sample_travel_speed, torch_pose
 from wmm.weld.procedure import WeldingProcedure, default_procedure
 from wmm.weld.report import bands, weld_summary
 from wmm.weld.weaving import weaving_reference
 
 _SLACK = 1e-9  # [s]
+_LATER = (math.nan,) * 7  # a row measured after the run (complete)
+_MOTION = 6  # floats kept a row for complete: the torch axis (3) and the tip's velocity (3)
 
 #: The weld's columns, in the record's order.
 WELD_STAGE_COLUMNS = (
@@ -88,10 +96,8 @@ class WeldStage(Stage):
         self._side = str(robot.params["torch_side"])
         self._s = 0.0
         self._ds = 0.0
-        self._times: list[float] = []
-        self._speeds: list[float] = []
-        self._integral: list[float] = []
-        self._window = 1  # index of the first time at or after the heat input window's start
+        self._heat = RunningHeatInput(self._power, self.procedure.heat_input_window)
+        self._later = array("d")  # from arc on: each row's torch axis and tip velocity, for complete
         self._speed_ok = False  # the last row's travel speed and heat input in band
         self._run_start: float | None = None
         self._cached: tuple[list[float], SeamPoint] | None = None  # the settled rule's closest point
@@ -137,22 +143,34 @@ class WeldStage(Stage):
             self.arc_on_time, self.forced = t, True
 
     def row(self) -> tuple[float, ...]:
-        """The weld metrics of the sample being recorded (the true torch, the true seam)."""
+        """The weld metrics of the sample being recorded (the true torch, the true seam).
+
+        Until the arc strikes the settled rule reads them at the next instant, so they
+        are measured now; from arc on nothing reads them during the run: the row keeps
+        the torch axis and the tip's velocity, and :meth:`complete` measures them all
+        after the run (``nan`` until then).
+        """
         truth = self._truth
         assert truth is not None
+        if self.arc_on_time is not None:
+            later, velocity = self._later, truth.tip_velocity
+            later.extend(truth.state.torch_views()[0][:, 2].tolist())
+            later.extend((velocity if velocity is not None else self._tip_velocity(truth)).tolist())
+            return _LATER
         ctwd, lateral, work, travel, speed = self._metrics(truth, with_speed=True)
         self._s = self._s_now
-        if self._times and math.isfinite(
-            speed
-        ):  # the next sample's closest point, guessed: moved on at this speed
-            self._ds = max(speed, 0.0) * max(truth.record_time - self._times[-1], 0.0)
         t = truth.record_time
-        heat = self._heat_input(t, speed)
-        if self.arc_on_time is not None and self.procedure.weave.active:
-            lateral -= float(self.procedure.weave.offset(t - self.arc_on_time))
-        if self.arc_on_time is None:  # what the settled rule reads at the next instant
-            self._speed_ok = self._in_band("travel_speed", speed) and self._in_band("heat_input", heat)
+        self._ds = _guess_step(speed, t, self._heat.times, self._ds)
+        heat = self._heat.add(t, speed)
+        self._speed_ok = self._in_band("travel_speed", speed) and self._in_band("heat_input", heat)
         return (self._s, ctwd, lateral, work, travel, speed, heat)
+
+    def _tip_velocity(self, truth: Truth) -> np.ndarray:
+        """The tip's world velocity (3,) [m/s] of the sample being recorded."""
+        if truth.tip_velocity is not None:
+            return truth.tip_velocity
+        assert truth.velocity is not None  # a truth not filled by the kernel
+        return truth.state.jacobian()[:3] @ truth.velocity  # LOCAL_WORLD_ALIGNED
 
     def _metrics(self, truth: Truth, *, with_speed: bool) -> tuple[float, float, float, float, float]:
         """The metrics of the truth's state: its closest seam point followed from the last row's."""
@@ -169,43 +187,55 @@ class WeldStage(Stage):
         self._s_now = here.s
         velocity = None
         if with_speed:
-            tip_velocity = truth.tip_velocity
-            if tip_velocity is None:  # a truth not filled by the kernel
-                assert truth.velocity is not None
-                tip_velocity = state.jacobian()[:3] @ truth.velocity  # LOCAL_WORLD_ALIGNED
-            vx, vy, vz = tip_velocity.tolist()
+            vx, vy, vz = self._tip_velocity(truth).tolist()
             velocity = (vx, vy, vz)
         ax, ay, az = rotation[:, 2].tolist()
         return sample_metrics((x, y, z), (ax, ay, az), velocity, here.position, here.tangent,
                               here.tangent_rate, torch_side=self._side)  # fmt: skip
-
-    def _heat_input(self, t: float, speed: float) -> float:
-        """The heat input [J/m] at time t [s]: the power over the travel speed's moving mean (trapezoid)."""
-        times, speeds, integral = self._times, self._speeds, self._integral
-        if times and t <= times[-1]:  # a row recorded again at the same time (the run's last instant)
-            times.pop(), speeds.pop(), integral.pop()
-        integral.append(integral[-1] + 0.5 * (speed + speeds[-1]) * (t - times[-1]) if times else 0.0)
-        times.append(t)
-        speeds.append(speed)
-        start = max(t - self.procedure.heat_input_window, times[0])
-        span = t - start
-        if span <= 0.0:
-            mean = speed
-        else:
-            k = min(max(self._window, 1), len(times) - 1)  # the last row's, as start only grows
-            while times[k] < start:
-                k += 1
-            self._window = k  # times[k - 1] < start <= times[k]
-            weight = (start - times[k - 1]) / (times[k] - times[k - 1])
-            before = integral[k - 1] + weight * (integral[k] - integral[k - 1])
-            mean = (integral[-1] - before) / span
-        return self._power / mean if mean > 0.0 else math.inf
 
     def _in_band(self, name: str, value: float) -> bool:
         _, lower, upper = self._bands[name]
         return lower <= value <= upper
 
     # -- after the run ----------------------------------------------------------------
+
+    def complete(self, columns: dict[str, np.ndarray]) -> None:
+        """Measure the rows from arc on (the record's last ones), as :meth:`row` would have.
+
+        The closest points are followed from the last row measured during the run,
+        each from where the last speed took it, and the heat input goes on from its
+        history; the pose is then vectorised (:func:`~wmm.weld.metrics.torch_pose`).
+        The stage itself is left as it was, so a second call gives the same columns.
+        """
+        truth = self._truth
+        count = len(self._later) // _MOTION
+        if truth is None or count == 0:
+            return
+        first = columns["t"].size - count
+        t = columns["t"][first:]
+        tips = np.stack([columns[f"torch_{axis}"][first:] for axis in "xyz"], axis=1)
+        motion = np.frombuffer(self._later, dtype=float).reshape(count, _MOTION)
+        s_now, step, heat, closest = self._s, self._ds, self._heat.copy(), truth.seam.closest
+        found: list[tuple[float, ...]] = []  # s, point, tangent, tangent rate
+        speeds: list[float] = []
+        heats: list[float] = []
+        for tip, velocity, time in zip(tips.tolist(), motion[:, 3:].tolist(), t.tolist(), strict=True):
+            here = closest(tip, s_now + step)
+            speed = sample_travel_speed(tip, velocity, here.position, here.tangent, here.tangent_rate)
+            s_now = here.s
+            step = _guess_step(speed, time, heat.times, step)
+            speeds.append(speed)
+            heats.append(heat.add(time, speed))
+            found.append((s_now, *here.position, *here.tangent, *here.tangent_rate))
+        seam = np.array(found)
+        frame = frame_from(seam[:, 0], seam[:, 1:4], seam[:, 4:7], seam[:, 7:10], torch_side=self._side)
+        pose = torch_pose(frame, tips, motion[:, :3])
+        lateral = pose.lateral
+        if self.arc_on_time is not None and self.procedure.weave.active:
+            lateral = lateral - self.procedure.weave.offset(t - self.arc_on_time)
+        values = (frame.s, pose.ctwd_error, lateral, pose.work_angle, pose.travel_angle, speeds, heats)
+        for column, value in zip(WELD_STAGE_COLUMNS, values, strict=True):
+            columns[column.name][first:] = value
 
     def metadata(self) -> Mapping[str, object]:
         """``weld``: the procedure, every key."""
@@ -220,6 +250,17 @@ class WeldStage(Stage):
             arc_on = (int(index[0]) if index.size else None, self.forced)
         summary["weld"] = weld_summary(columns, self.procedure, planned_duration=self.planned_duration,
                                        arc_on=arc_on)  # fmt: skip
+
+
+def _guess_step(speed: float, t: float, times: list[float], step: float) -> float:
+    """How far [m] the next sample's closest point is guessed past this one's: moved on at this speed.
+
+    ``times`` are the rows' times before this one at t [s]; the last step is kept when
+    there is none or the speed [m/s] is not finite.
+    """
+    if times and math.isfinite(speed):
+        return max(speed, 0.0) * max(t - times[-1], 0.0)
+    return step
 
 
 def weld_stage(scenario: Scenario) -> WeldStage:
