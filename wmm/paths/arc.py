@@ -40,6 +40,7 @@ class ArcSeam(Seam):
     turn: str = "right"
     angle: float | None = None
     _centre_xyz: Vec3 = field(init=False, repr=False)  # :attr:`centre` in floats, for the closed forms
+    _sign: float = field(init=False, repr=False)  # :attr:`sign`, for the closed forms
 
     def __init__(
         self,
@@ -63,6 +64,7 @@ class ArcSeam(Seam):
         object.__setattr__(self, "speed", check_positive("speed", speed))
         object.__setattr__(self, "turn", turn)
         object.__setattr__(self, "angle", angle)
+        object.__setattr__(self, "_sign", turn_sign("turn", turn))
         x, y, z = self.centre.tolist()
         object.__setattr__(self, "_centre_xyz", (x, y, z))
 
@@ -121,7 +123,7 @@ class ArcSeam(Seam):
         ``_CLOSED_FORM_TURN`` from the guess (or right above the centre) Newton steps may
         end elsewhere (another lap, or the global search), so the generic search answers.
         """
-        sign, radius = self.sign, self.radius
+        sign, radius = self._sign, self.radius
         ox, oy = point[0] - self._centre_xyz[0], point[1] - self._centre_xyz[1]
         if math.hypot(ox, oy) > 1e-9 * radius:
             here = self.heading + sign * guess / radius  # the tangent's heading at the guess
@@ -132,7 +134,7 @@ class ArcSeam(Seam):
         return super()._closest(point, guess)
 
     def _point(self, s: float) -> SeamPoint:
-        sign, radius = self.sign, self.radius
+        sign, radius = self._sign, self.radius
         h = self.heading + sign * s / radius
         cos_h, sin_h = math.cos(h), math.sin(h)
         cx, cy, cz = self._centre_xyz

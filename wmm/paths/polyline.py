@@ -131,7 +131,7 @@ class PolylineSeam(Seam):
     @property
     def length(self) -> float:
         """Total arc length [m]: the legs less what the fillets cut, plus the fillets."""
-        return float(self._starts[-1])
+        return self._piece_floats[0][-1]
 
     def _geometry(self, s: FloatArray) -> SeamGeometry:
         last = self._is_arc.size - 1
