@@ -100,7 +100,8 @@ class WeldStage(Stage):
         self._later = array("d")  # from arc on: each row's torch axis and tip velocity, for complete
         self._speed_ok = False  # the last row's travel speed and heat input in band
         self._run_start: float | None = None
-        self._cached: tuple[list[float], SeamPoint] | None = None  # the settled rule's closest point
+        # the settled rule's q, closest point and pose, for the row of the same instant
+        self._cached: tuple[list[float], SeamPoint, tuple[float, float, float, float]] | None = None
         self.arc_on_time = None
         self.forced = False
 
@@ -179,19 +180,21 @@ class WeldStage(Stage):
         x, y, z = tip.tolist()
         cached, self._cached = self._cached, None
         if cached is not None and cached[0] == state.q.tolist():
-            here = cached[1]  # the row of the instant the settled rule just sensed
+            here, pose = cached[1], cached[2]  # the row of the instant the settled rule just sensed
         else:
             here = truth.seam.closest((x, y, z), self._s + self._ds)  # from where the last speed took it
-        if not with_speed:  # the settled rule: the row of the same instant comes next
-            self._cached = (state.q.tolist(), here)
+            ax, ay, az = rotation[:, 2].tolist()
+            ctwd, lateral, work, travel, _ = sample_metrics((x, y, z), (ax, ay, az), None, here.position,
+                                                            here.tangent, here.tangent_rate,
+                                                            torch_side=self._side)  # fmt: skip
+            pose = (ctwd, lateral, work, travel)
         self._s_now = here.s
-        velocity = None
-        if with_speed:
-            vx, vy, vz = self._tip_velocity(truth).tolist()
-            velocity = (vx, vy, vz)
-        ax, ay, az = rotation[:, 2].tolist()
-        return sample_metrics((x, y, z), (ax, ay, az), velocity, here.position, here.tangent,
-                              here.tangent_rate, torch_side=self._side)  # fmt: skip
+        if not with_speed:  # the settled rule: the row of the same instant comes next
+            self._cached = (state.q.tolist(), here, pose)
+            return (pose[0], pose[1], pose[2], pose[3], math.nan)
+        vx, vy, vz = self._tip_velocity(truth).tolist()
+        speed = sample_travel_speed((x, y, z), (vx, vy, vz), here.position, here.tangent, here.tangent_rate)
+        return (pose[0], pose[1], pose[2], pose[3], speed)
 
     def _in_band(self, name: str, value: float) -> bool:
         _, lower, upper = self._bands[name]
