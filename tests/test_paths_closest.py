@@ -158,3 +158,33 @@ def test_bad_input_names_itself(point: object, guess: object, name: str) -> None
     for seam in (StraightSeam([0, 0, 0], 0.0, SPEED), ArcSeam([0, 0, 0], 0.0, 0.2, SPEED)):
         with pytest.raises(ParameterError, match=f"^{name}="):
             seam.closest(point, guess)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("name", ["arc-left", "arc-right", "straight", "straight-sloped"])
+def test_closest_all_follows_the_points_as_closest_does(name: str) -> None:
+    seam = SEAMS[name]()
+    rng = np.random.default_rng(11)
+    top = min(seam.length, HORIZON)
+    s = np.linspace(-0.03, top + 0.03, 400)  # a torch's path: along the seam, past both ends, jittered
+    points = seam.point_at(np.clip(s, 0.0, top)) + rng.normal(0.0, 0.003, (s.size, 3))
+    found = seam.closest_all(points, 0.01)
+    assert found is not None
+    last = 0.01
+    for k, point in enumerate(points):
+        here = seam.closest(point, last)
+        last = here.s
+        assert abs(found.s[k] - here.s) <= 1e-12 * max(1.0, abs(here.s))
+        for a, b in zip(found[1:], here[1:], strict=True):
+            np.testing.assert_allclose(a[k], b, rtol=0.0, atol=1e-12)
+    if seam.length == math.inf and isinstance(seam, ArcSeam):
+        assert found.s[-1] > 2.0 * math.pi * seam.radius  # laps counted, as closest counts them
+
+
+def test_closest_all_declines_where_only_the_search_knows() -> None:
+    arc = ArcSeam([0.0, 0.0, 0.0], 0.0, 0.2, SPEED, turn="left")
+    jump = arc.point_at(np.array([0.1, 0.1 + 0.2 * 2.0]))  # two radians apart: beyond the closed form's reach
+    assert arc.closest_all(jump, 0.1) is None
+    assert arc.closest_all([list(arc.centre)], 0.0) is None  # right above the centre
+    assert corner_seam([0.0, 0.0, 0.1], 0.2, [0.5, 0.4], 0.02, SPEED).closest_all([[0.1, 0.0, 0.1]]) is None
+    with pytest.raises(ParameterError, match="^points="):
+        StraightSeam([0, 0, 0], 0.0, SPEED).closest_all([[0.0, math.nan, 0.0]])

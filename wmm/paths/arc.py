@@ -10,10 +10,15 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths._checks import as_point, turn_sign
-from wmm.paths.closest import SeamPoint, Vec3
+from wmm.paths.closest import SeamPoint, SeamPoints, Vec3, as_guess, as_points_array
 from wmm.paths.seam import FloatArray, Seam, SeamGeometry
 
 _CLOSED_FORM_TURN = 1.0  # [rad] from the guess: Newton steps from within it reach the same root
+
+
+def _wrapped(angle: FloatArray) -> FloatArray:
+    """Angles [rad] wrapped to [-pi, pi)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,6 +137,41 @@ class ArcSeam(Seam):
             if abs(turn) < _CLOSED_FORM_TURN:
                 return self._point(min(max(guess + sign * radius * turn, 0.0), self.length))
         return super()._closest(point, guess)
+
+    def closest_all(self, points: npt.ArrayLike, guess: float = 0.0) -> SeamPoints | None:
+        """:meth:`~wmm.paths.Seam.closest` of points (n, 3) [m] at once: the angles, unwrapped from the guess.
+
+        Each point's answer is the closed form's from the last answer (the first from
+        ``guess``): the nearest lap's. None (follow them one by one) where a point turns
+        ``_CLOSED_FORM_TURN`` less 0.1 rad or more from the last answer, or is right above
+        the centre: there the one-by-one search may answer differently.
+        """
+        p = as_points_array("points", points)
+        guess = as_guess(guess, self.length)
+        sign, radius, (cx, cy, _) = self._sign, self.radius, self._centre_xyz
+        ox, oy = p[:, 0] - cx, p[:, 1] - cy
+        if not np.all(np.hypot(ox, oy) > 1e-9 * radius):
+            return None
+        if p.shape[0] == 0:
+            return SeamPoints(*(np.empty((0, 3)) if k else np.empty(0) for k in range(4)))
+        there = np.arctan2(sign * ox, -sign * oy)  # the tangent's heading at each point's nearest point
+        free = np.empty_like(there)  # the arc lengths unwrapped along the points, not clipped
+        free[0] = guess + sign * radius * _wrapped(there[:1] - (self.heading + sign * guess / radius))[0]
+        free[1:] = free[0] + sign * radius * np.cumsum(_wrapped(np.diff(there)))
+        guesses = np.concatenate(([guess], np.minimum(np.maximum(free[:-1], 0.0), self.length)))
+        turn = _wrapped(there - (self.heading + sign * guesses / radius))  # as closest turns from each guess
+        if not np.all(np.abs(turn) < _CLOSED_FORM_TURN - 0.1):
+            return None
+        s = np.minimum(np.maximum(guesses + sign * radius * turn, 0.0), self.length)
+        h = self.heading + sign * s / radius
+        cos_h, sin_h = np.cos(h), np.sin(h)
+        zeros = np.zeros_like(s)
+        position = np.stack(
+            (cx + sign * radius * sin_h, cy - sign * radius * cos_h, zeros + self._centre_xyz[2]), axis=1
+        )
+        tangent = np.stack((cos_h, sin_h, zeros), axis=1)
+        rate = np.stack((-(sign / radius) * sin_h, (sign / radius) * cos_h, zeros), axis=1)
+        return SeamPoints(s, position, tangent, rate)
 
     def _point(self, s: float) -> SeamPoint:
         sign, radius = self._sign, self.radius

@@ -24,6 +24,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+import numpy.typing as npt
 
 from wmm.exceptions import ParameterError
 
@@ -46,6 +47,22 @@ class SeamPoint(NamedTuple):
     tangent_rate: Vec3
 
 
+class SeamPoints(NamedTuple):
+    """The seam at n arc lengths, arrays (:meth:`Seam.closest_all <wmm.paths.Seam.closest_all>`'s answer).
+
+    Attributes:
+        s: arc lengths (n,) [m].
+        position: the seam points (n, 3), world frame [m].
+        tangent: the unit tangents (n, 3) [-].
+        tangent_rate: the curvature vectors dt/ds (n, 3) [1/m].
+    """
+
+    s: npt.NDArray[np.float64]
+    position: npt.NDArray[np.float64]
+    tangent: npt.NDArray[np.float64]
+    tangent_rate: npt.NDArray[np.float64]
+
+
 def as_xyz(name: str, value: object) -> Vec3:
     """``value`` (a point (3,), array or sequence) as three finite floats, or a :class:`ParameterError`."""
     try:
@@ -56,6 +73,19 @@ def as_xyz(name: str, value: object) -> Vec3:
     if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
         raise ParameterError(name, value, "a point [x, y, z] of finite numbers")
     return x, y, z
+
+
+def as_points_array(name: str, value: object) -> npt.NDArray[np.float64]:
+    """``value`` as finite points (n, 3) [m], or a :class:`ParameterError`."""
+    try:
+        points = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(name, value, "points of shape (n, 3) [m]") from None
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ParameterError(name, value, f"points of shape (n, 3) [m], not {points.shape}")
+    if not np.all(np.isfinite(points)):
+        raise ParameterError(name, value, "points (n, 3) of finite numbers [m]")
+    return points
 
 
 def as_guess(value: object, length: float) -> float:

@@ -11,7 +11,7 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError
 from wmm.paths._checks import as_point
-from wmm.paths.closest import SeamPoint, Vec3, as_guess, as_xyz
+from wmm.paths.closest import SeamPoint, SeamPoints, Vec3, as_guess, as_xyz
 from wmm.paths.frames import components, heading_rates
 from wmm.paths.reference import FloatOrArray, SeamReference
 
@@ -184,6 +184,20 @@ class Seam(ABC):
                 is not a finite number.
         """
         return self._closest(as_xyz("point", point), as_guess(guess, self.length))
+
+    def closest_all(self, points: npt.ArrayLike, guess: float = 0.0) -> SeamPoints | None:
+        """:meth:`closest` of a sequence of points (n, 3) [m] at once, where the seam has a closed form.
+
+        The points are followed as :meth:`closest` would follow them, each from the
+        last answer and the first from ``guess`` [m], with the same answers to
+        round-off. None where the seam has no closed form, or where the points jump
+        too far for it from one to the next: call :meth:`closest` point by point then.
+
+        Raises:
+            ParameterError: points that are not finite (n, 3), or a guess that is not a
+                finite number.
+        """
+        return None
 
     def _closest(self, point: Vec3, guess: float) -> SeamPoint:
         """:meth:`closest` of checked floats, ``guess`` in [0, length]: the generic Newton search.

@@ -10,7 +10,7 @@ import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_finite, check_positive
 from wmm.paths._checks import as_point, optional_length
-from wmm.paths.closest import SeamPoint, Vec3
+from wmm.paths.closest import SeamPoint, SeamPoints, Vec3, as_guess, as_points_array
 from wmm.paths.seam import FloatArray, Seam, SeamGeometry
 
 
@@ -83,6 +83,17 @@ class StraightSeam(Seam):
         """Arc length [m] of the seam point closest to a 3D point [m] (closed form)."""
         q = as_point("point", point)
         return float(np.clip((q - self.start) @ self.direction, 0.0, self.length))
+
+    def closest_all(self, points: npt.ArrayLike, guess: float = 0.0) -> SeamPoints:
+        """:meth:`~wmm.paths.Seam.closest` of points (n, 3) [m] at once: each projected on the line."""
+        p = as_points_array("points", points)
+        as_guess(guess, self.length)  # checked, not needed: a line has one closest point
+        (sx, sy, sz), (dx, dy, dz) = self._start_xyz, self._direction_xyz
+        along = (p[:, 0] - sx) * dx + (p[:, 1] - sy) * dy + (p[:, 2] - sz) * dz
+        s = np.minimum(np.maximum(along, 0.0), self.length)
+        position = np.stack((sx + s * dx, sy + s * dy, sz + s * dz), axis=1)
+        tangent = np.broadcast_to(np.array([dx, dy, dz]), position.shape)
+        return SeamPoints(s, position, tangent, np.zeros_like(position))
 
     def _closest(self, point: Vec3, guess: float) -> SeamPoint:
         """The closest point in closed form: the projection on the line, clipped to the ends."""

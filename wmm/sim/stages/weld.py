@@ -37,13 +37,22 @@ from collections.abc import Mapping
 import numpy as np
 
 from wmm.paths.closest import SeamPoint
+from wmm.paths.seam import Seam
 from wmm.sim.belief import Belief
 from wmm.sim.columns import Column
 from wmm.sim.scenario import Scenario
 from wmm.sim.stages.stage import Stage
 from wmm.sim.truth import Truth
 from wmm.weld.heat import RunningHeatInput
-from wmm.weld.metrics import frame_from, sample_metrics, sample_travel_speed, torch_pose
+from wmm.weld.metrics import (
+    SeamFrame,
+    frame_from,
+    heat_input,
+    sample_metrics,
+    sample_travel_speed,
+    torch_pose,
+    travel_speed,
+)
 from wmm.weld.procedure import WeldingProcedure, default_procedure
 from wmm.weld.report import bands, weld_summary
 from wmm.weld.weaving import weaving_reference
@@ -205,9 +214,10 @@ class WeldStage(Stage):
     def complete(self, columns: dict[str, np.ndarray]) -> None:
         """Measure the rows from arc on (the record's last ones), as :meth:`row` would have.
 
-        The closest points are followed from the last row measured during the run,
-        each from where the last speed took it, and the heat input goes on from its
-        history; the pose is then vectorised (:func:`~wmm.weld.metrics.torch_pose`).
+        The closest points are followed from the last row measured during the run: at
+        once where the seam has a closed form (:meth:`~wmm.paths.Seam.closest_all`), else
+        one by one, each from where the last speed took it, the heat input going on from
+        its history; the pose is vectorised (:func:`~wmm.weld.metrics.torch_pose`).
         The stage itself is left as it was, so a second call gives the same columns.
         """
         truth = self._truth
@@ -218,20 +228,14 @@ class WeldStage(Stage):
         t = columns["t"][first:]
         tips = np.stack([columns[f"torch_{axis}"][first:] for axis in "xyz"], axis=1)
         motion = np.frombuffer(self._later, dtype=float).reshape(count, _MOTION)
-        s_now, step, heat, closest = self._s, self._ds, self._heat.copy(), truth.seam.closest
-        found: list[tuple[float, ...]] = []  # s, point, tangent, tangent rate
-        speeds: list[float] = []
-        heats: list[float] = []
-        for tip, velocity, time in zip(tips.tolist(), motion[:, 3:].tolist(), t.tolist(), strict=True):
-            here = closest(tip, s_now + step)
-            speed = sample_travel_speed(tip, velocity, here.position, here.tangent, here.tangent_rate)
-            s_now = here.s
-            step = _guess_step(speed, time, heat.times, step)
-            speeds.append(speed)
-            heats.append(heat.add(time, speed))
-            found.append((s_now, *here.position, *here.tangent, *here.tangent_rate))
-        seam = np.array(found)
-        frame = frame_from(seam[:, 0], seam[:, 1:4], seam[:, 4:7], seam[:, 7:10], torch_side=self._side)
+        velocities = motion[:, 3:]
+        fast = truth.seam.closest_all(tips, self._s + self._ds)
+        if fast is not None:  # a closed form: the closest points at once
+            frame = frame_from(*fast, torch_side=self._side)
+            speeds = travel_speed(frame, tips, velocities)
+            heats = self._heat_after(columns, first, speeds)
+        else:
+            frame, speeds, heats = self._follow(truth.seam, tips, velocities, t)
         pose = torch_pose(frame, tips, motion[:, :3])
         lateral = pose.lateral
         if self.arc_on_time is not None and self.procedure.weave.active:
@@ -239,6 +243,38 @@ class WeldStage(Stage):
         values = (frame.s, pose.ctwd_error, lateral, pose.work_angle, pose.travel_angle, speeds, heats)
         for column, value in zip(WELD_STAGE_COLUMNS, values, strict=True):
             columns[column.name][first:] = value
+
+    def _follow(
+        self, seam: Seam, tips: np.ndarray, velocities: np.ndarray, t: np.ndarray
+    ) -> tuple[SeamFrame, np.ndarray, np.ndarray]:
+        """The seam frame, travel speeds and heat inputs of rows measured after the run, one by one."""
+        s_now, step, heat, closest = self._s, self._ds, self._heat.copy(), seam.closest
+        found: list[tuple[float, ...]] = []  # s, point, tangent, tangent rate
+        speeds: list[float] = []
+        heats: list[float] = []
+        for tip, velocity, time in zip(tips.tolist(), velocities.tolist(), t.tolist(), strict=True):
+            here = closest(tip, s_now + step)
+            speed = sample_travel_speed(tip, velocity, here.position, here.tangent, here.tangent_rate)
+            s_now = here.s
+            step = _guess_step(speed, time, heat.times, step)
+            speeds.append(speed)
+            heats.append(heat.add(time, speed))
+            found.append((s_now, *here.position, *here.tangent, *here.tangent_rate))
+        g = np.array(found)
+        frame = frame_from(g[:, 0], g[:, 1:4], g[:, 4:7], g[:, 7:10], torch_side=self._side)
+        return frame, np.array(speeds), np.array(heats)
+
+    def _heat_after(self, columns: dict[str, np.ndarray], first: int, speeds: np.ndarray) -> np.ndarray:
+        """The heat inputs [J/m] of the rows from ``first``, given their travel speeds [m/s]."""
+        t = columns["t"]
+        if np.all(np.diff(t) > 0.0):  # no time recorded twice: the whole record at once
+            speed = np.concatenate((columns["travel_speed"][:first], speeds))
+            power, window = self._power, self.procedure.heat_input_window
+            return heat_input(t, speed, power=power, window=window)[first:]
+        heat = self._heat.copy()
+        return np.array(
+            [heat.add(time, v) for time, v in zip(t[first:].tolist(), speeds.tolist(), strict=True)]
+        )
 
     def metadata(self) -> Mapping[str, object]:
         """``weld``: the procedure, every key."""
