@@ -1,4 +1,8 @@
-"""Benchmark: one Lyapunov control step, and a 30 s closed-loop run (10 ms control, 1 ms plant)."""
+"""Benchmark: one Lyapunov control step, and a 30 s closed-loop run (10 ms control, 1 ms plant).
+
+Timed in CPU time (``time.process_time``): the machine is shared, and wall time
+counts the other processes' turns.
+"""
 
 from __future__ import annotations
 
@@ -22,10 +26,10 @@ def bench_step(robot, name: str) -> float:
     observation = Observation(0.0, state, scenario.seam.reference(0.0))
     times = []
     for _ in range(REPETITIONS):
-        start = time.perf_counter()
+        start = time.process_time()
         for _ in range(STEP_CALLS):
             controller.step(observation)
-        times.append((time.perf_counter() - start) / STEP_CALLS)
+        times.append((time.process_time() - start) / STEP_CALLS)
     return statistics.median(times)
 
 
@@ -33,9 +37,9 @@ def bench_run(robot, name: str) -> float:
     scenario = preset(name, robot=robot, duration=RUN_DURATION)
     times = []
     for _ in range(REPETITIONS):
-        start = time.perf_counter()
+        start = time.process_time()
         simulate(scenario, robot=robot)
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return statistics.median(times)
 
 
@@ -45,7 +49,10 @@ def main() -> None:
     for name in ("straight", "arc"):
         step, run = bench_step(robot, name), bench_run(robot, name)
         print(f"{name:10s} {step * 1e6:18.2f} {run:13.3f} {RUN_DURATION / run:17.0f}")
-    print(f"(medians of {REPETITIONS} repetitions; control step = errors (2.16), law (2.21), mapping (2.25))")
+    print(
+        f"(CPU time, medians of {REPETITIONS} repetitions; control step = errors (2.16), law (2.21),"
+        " mapping (2.25))"
+    )
 
 
 if __name__ == "__main__":

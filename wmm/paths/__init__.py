@@ -8,11 +8,13 @@ a smooth seam through measured points: :class:`SplineSeam`. The seam as it is, n
 it was drawn: :class:`DeviatedSeam` (a drawing displaced across and up by deviation
 profiles, :func:`parse_seam_deviation`, :func:`fitup_profile`), with the :class:`Gap`
 and :class:`TackWeld` a sensor sees on it. :meth:`Seam.closest` follows the point of a
-seam closest to a moving point (a torch tip), sample after sample (:class:`SeamPoint`).
+seam closest to a moving point (a torch tip), sample after sample (:class:`SeamPoint`);
+:meth:`Seam.closest_all` a whole path at once where the seam has a closed form
+(:class:`SeamPoints`).
 """
 
 from wmm.paths.arc import ArcSeam
-from wmm.paths.closest import SeamPoint
+from wmm.paths.closest import SeamPoint, SeamPoints
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import SeamDeviation, parse_seam_deviation
 from wmm.paths.features import Gap, TackWeld
@@ -32,6 +34,7 @@ __all__ = [
     "SeamDeviation",
     "SeamGeometry",
     "SeamPoint",
+    "SeamPoints",
     "SeamReference",
     "SplineSeam",
     "StraightSeam",
