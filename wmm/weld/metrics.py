@@ -85,12 +85,13 @@ class SeamFrame(NamedTuple):
 def seam_frame(seam: Seam, tips: npt.ArrayLike, *, torch_side: str, start: float = 0.0) -> SeamFrame:
     """The seam frame at the points of ``seam`` closest to the torch tips (n, 3) [m].
 
-    The closest point is followed along the run: Newton steps on
-    (c(s) - p) . t(s) = 0 from the previous sample's arc length (the first from
-    ``start``), clipped to the seam's ends; where a step cannot be taken (a tip beyond
-    the centre of curvature) the seam's global :meth:`~wmm.paths.seam.Seam.project`
-    is used. So a seam that comes back near itself (the laps of an endless arc) keeps
-    counting arc length, and a tip behind the seam's start projects on its start.
+    The closest point is followed along the run (:meth:`~wmm.paths.Seam.closest`
+    from the previous sample's arc length, the first from ``start``): a closed form on
+    straight seams and arcs, else Newton steps on (c(s) - p) . t(s) = 0 clipped to the
+    seam's ends, with the seam's global :meth:`~wmm.paths.Seam.project` where a step
+    cannot be taken (a tip beyond the centre of curvature). So a seam that comes back
+    near itself (the laps of an endless arc) keeps counting arc length, and a tip
+    behind the seam's start projects on its start.
 
     Args:
         seam: the true seam.
@@ -101,50 +102,39 @@ def seam_frame(seam: Seam, tips: npt.ArrayLike, *, torch_side: str, start: float
     points = np.asarray(tips, dtype=float).reshape(-1, 3)
     s = np.empty(points.shape[0])
     previous = float(start)
-    for k, point in enumerate(points):
-        previous = s[k] = _closest(seam, point, previous)
+    for k, point in enumerate(points.tolist()):
+        previous = s[k] = seam.closest(point, previous).s
     return frame_at(seam, s, torch_side=torch_side)
-
-
-def _closest(seam: Seam, point: FloatArray, guess: float) -> float:
-    """The arc length [m] of the seam point closest to ``point``, by Newton steps from ``guess``."""
-    return _closest_geometry(seam, point, guess)[0]
-
-
-def _closest_geometry(seam: Seam, point: FloatArray, guess: float) -> tuple[float, SeamGeometry]:
-    """:func:`_closest` and the seam's geometry there."""
-    s = min(max(guess, 0.0), seam.length)
-    px, py, pz = (float(x) for x in point)
-    for _ in range(50):
-        g = seam._geometry(np.array([s]))
-        (cx, cy, cz), (tx, ty, tz), (rx, ry, rz) = g.position[0], g.tangent[0], g.tangent_rate[0]
-        ox, oy, oz = cx - px, cy - py, cz - pz
-        slope = 1.0 + ox * rx + oy * ry + oz * rz
-        if slope <= 0.0:
-            s = seam.project(point)
-            return s, seam._geometry(np.array([s]))
-        new = min(max(s - (ox * tx + oy * ty + oz * tz) / slope, 0.0), seam.length)
-        if new == s:
-            return s, g
-        step = new - s
-        if abs(step) < 1e-9:  # the answer to curvature x 1e-18 m: move the geometry there to first order
-            tangent = g.tangent + step * g.tangent_rate
-            tangent /= np.linalg.norm(tangent)
-            moved = SeamGeometry(
-                g.position + step * g.tangent, tangent, g.tangent_rate, g.tangent_rate2, g.heading
-            )
-            return new, moved
-        s = new
-    return s, seam._geometry(np.array([s]))
 
 
 def frame_at(seam: Seam, s: npt.ArrayLike, *, torch_side: str) -> SeamFrame:
     """The seam frame at arc lengths s (n,) [m] (see :class:`SeamFrame`)."""
+    s = np.asarray(s, dtype=float).reshape(-1)
+    geometry: SeamGeometry = seam._geometry(np.clip(s, 0.0, seam.length))
+    return frame_from(s, geometry.position, geometry.tangent, geometry.tangent_rate, torch_side=torch_side)
+
+
+def frame_from(
+    s: npt.ArrayLike,
+    position: npt.ArrayLike,
+    tangent: npt.ArrayLike,
+    tangent_rate: npt.ArrayLike,
+    *,
+    torch_side: str,
+) -> SeamFrame:
+    """The seam frame from the seam's points (n, 3) [m], unit tangents and curvature vectors at s (n,) [m].
+
+    Args:
+        s: arc lengths [m].
+        position: the seam's points there [m].
+        tangent: its unit tangents [-].
+        tangent_rate: its curvature vectors dt/ds [1/m].
+        torch_side: ``"right"`` or ``"left"`` of the path: the wall's side.
+    """
     if torch_side not in ("right", "left"):
         raise ParameterError("torch_side", torch_side, "'right' or 'left'")
     s = np.asarray(s, dtype=float).reshape(-1)
-    geometry: SeamGeometry = seam._geometry(np.clip(s, 0.0, seam.length))
-    t = geometry.tangent
+    t = np.asarray(tangent, dtype=float).reshape(-1, 3)
     left = np.stack((-t[:, 1], t[:, 0], np.zeros(t.shape[0])), axis=1)
     left /= np.linalg.norm(left, axis=1, keepdims=True)
     wall_normal = left if torch_side == "right" else -left
@@ -152,7 +142,8 @@ def frame_at(seam: Seam, s: npt.ArrayLike, *, torch_side: str) -> SeamFrame:
     up[:, 2] = 1.0
     up -= t[:, 2:3] * t
     up /= np.linalg.norm(up, axis=1, keepdims=True)
-    return SeamFrame(s, geometry.position, t, geometry.tangent_rate, wall_normal, up)
+    point = np.asarray(position, dtype=float).reshape(-1, 3)
+    return SeamFrame(s, point, t, np.asarray(tangent_rate, dtype=float).reshape(-1, 3), wall_normal, up)
 
 
 def nominal_axis(frame: SeamFrame, work_angle: float, travel_angle: float) -> FloatArray:
@@ -311,11 +302,7 @@ def sample_metrics(
     lx, ly, lz = a_u * wx - a_w * ux, a_u * wy - a_w * uy, -a_w * uz
     cx, cy, cz = ty * az - tz * ay, tz * ax - tx * az, tx * ay - ty * ax  # t x a
     work = math.asin(min(abs(cx * wx + cy * wy) / math.sqrt(cx * cx + cy * cy + cz * cz), 1.0))
-    speed = math.nan
-    if velocity is not None:
-        d_rate = (tip[0] - point[0]) * tangent_rate[0] + (tip[1] - point[1]) * tangent_rate[1]
-        d_rate += (tip[2] - point[2]) * tangent_rate[2]
-        speed = (velocity[0] * tx + velocity[1] * ty + velocity[2] * tz) / (1.0 - d_rate)
+    speed = math.nan if velocity is None else sample_travel_speed(tip, velocity, point, tangent, tangent_rate)
     return (
         -(dx * nx + dy * ny + dz * nz),
         dx * lx + dy * ly + dz * lz,
@@ -325,6 +312,14 @@ def sample_metrics(
     )
 
 
-def closest_point(seam: Seam, tip: FloatArray, guess: float) -> tuple[float, SeamGeometry]:
-    """The closest point's arc length [m] (followed from ``guess``, see :func:`seam_frame`) and geometry."""
-    return _closest_geometry(seam, tip, guess)
+def sample_travel_speed(
+    tip: tuple[float, float, float],
+    velocity: tuple[float, float, float],
+    point: tuple[float, float, float],
+    tangent: tuple[float, float, float],
+    tangent_rate: tuple[float, float, float],
+) -> float:
+    """One sample's :func:`travel_speed` [m/s] in plain floats (the arguments as :func:`sample_metrics`'s)."""
+    d_rate = (tip[0] - point[0]) * tangent_rate[0] + (tip[1] - point[1]) * tangent_rate[1]
+    d_rate += (tip[2] - point[2]) * tangent_rate[2]
+    return (velocity[0] * tangent[0] + velocity[1] * tangent[1] + velocity[2] * tangent[2]) / (1.0 - d_rate)
