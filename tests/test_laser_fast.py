@@ -2,19 +2,33 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
-from laser_reference import ReferenceLaserStage
+from laser_reference import ReferenceLaserStage, reference_at
+from laser_reference import _fit as reference_fit
+from laser_reference import displace as reference_displace
 
 import wmm.sim.simulator as simulator
 from wmm.control.factory import make_controller
+from wmm.paths.displaced_point import displaced_reference
+from wmm.paths.frames import arc_length_geometry
+from wmm.sensors.window_fit import WindowFit
 from wmm.sim import preset, simulate, with_seam_deviation
 from wmm.sim.stages.seam import SeamStage
 
 SINE = "sine:amplitude=0.005,period=1.0"
 SEAM_COLUMNS = [column.name for column in SeamStage.columns]
-SEAM_KEYS = ("seam_error_rms_after_10s", "seam_error_peak_after_10s", "seam_lateral_peak_after_10s",
-             "seam_vertical_peak_after_10s", "seam_coasting_samples", "seam_blind_max", "seam_lost_at")  # fmt: skip
+SEAM_KEYS = (
+    "seam_error_rms_after_10s",
+    "seam_error_peak_after_10s",
+    "seam_lateral_peak_after_10s",
+    "seam_vertical_peak_after_10s",
+    "seam_coasting_samples",
+    "seam_blind_max",
+    "seam_lost_at",
+)
 
 
 def _laser_run(name: str, spec: str, duration: float, monkeypatch: pytest.MonkeyPatch | None = None):
@@ -29,17 +43,67 @@ def _laser_run(name: str, spec: str, duration: float, monkeypatch: pytest.Monkey
     ("name", "spec", "duration"),
     [("straight", SINE, 10.5), ("arc", SINE + "+gap:at=0.2,length=0.05", 4.0)],
 )
-def test_laser_run_records_what_the_frozen_stage_did(name: str, spec: str, duration: float, monkeypatch) -> None:
+def test_laser_run_records_what_the_frozen_stage_did(
+    name: str, spec: str, duration: float, monkeypatch
+) -> None:
     fast = _laser_run(name, spec, duration)
     slow = _laser_run(name, spec, duration, monkeypatch)
     assert fast.columns["t"].size == slow.columns["t"].size == round(duration / 0.01) + 1
     for column in SEAM_COLUMNS:
-        np.testing.assert_allclose(fast.columns[column], slow.columns[column], rtol=0, atol=1e-11, err_msg=column)
-    for column in ("e1", "e2", "torch_x", "torch_y", "torch_z", "v", "w"):  # the loop the believed seam closes
-        np.testing.assert_allclose(fast.columns[column], slow.columns[column], rtol=0, atol=1e-10, err_msg=column)
+        np.testing.assert_allclose(
+            fast.columns[column], slow.columns[column], rtol=0, atol=1e-11, err_msg=column
+        )
+    for column in (
+        "e1",
+        "e2",
+        "torch_x",
+        "torch_y",
+        "torch_z",
+        "v",
+        "w",
+    ):  # the loop the believed seam closes
+        np.testing.assert_allclose(
+            fast.columns[column], slow.columns[column], rtol=0, atol=1e-10, err_msg=column
+        )
     for key in SEAM_KEYS:
         assert fast.summary[key] == pytest.approx(slow.summary[key], abs=1e-12), key
     if name == "straight":
         assert fast.summary["seam_error_rms_after_10s"] is not None
     else:
         assert fast.summary["seam_coasting_samples"] > 20  # the gap was coasted through
+
+
+def test_window_fit_slides_to_the_fit_from_scratch(rng: np.random.Generator) -> None:
+    us = np.cumsum(rng.uniform(0.5e-3, 1.5e-3, 600))
+    values = np.column_stack([0.005 * np.sin(us * 6.0), 0.002 * np.cos(us * 4.0)])
+    values += rng.normal(0.0, 5e-5, values.shape)
+    window, w = WindowFit(0.01), 0.01
+    lists = (us.tolist(), values[:, 0].tolist(), values[:, 1].tolist())
+    centres = np.concatenate([np.linspace(0.02, 0.5, 400), np.linspace(0.5, 0.3, 50), [0.1, 0.45]])
+    for u in centres:  # forwards by about a point, backwards, and jumps
+        lo, hi = int(np.searchsorted(us, u - w)), int(np.searchsorted(us, u + w, side="right"))
+        fitted = window.fit(*lists, lo, hi, float(u))
+        assert fitted is not None
+        expected = reference_fit(us[lo:hi] - u, values[lo:hi], 2)
+        for column, (a, da, dda) in enumerate(fitted):
+            assert a == pytest.approx(expected[column][0], abs=1e-15)
+            assert da == pytest.approx(expected[column][1], abs=1e-12)
+            assert dda == pytest.approx(expected[column][2], abs=1e-9)
+
+
+def test_displaced_reference_is_the_generic_chain_rules(rng: np.random.Generator) -> None:
+    timing = {"speed": 0.1, "time": 2.0, "arc_length": 0.2}
+    for _ in range(50):
+        frame = rng.normal(size=(12, 3))
+        frame[1] /= np.linalg.norm(frame[1])  # a unit tangent
+        a, b = tuple(rng.normal(0.0, 0.005, 3).tolist()), tuple(rng.normal(0.0, 0.005, 3).tolist())
+        fast, q = displaced_reference(frame.reshape(-1).tolist(), 0.3, a, b, **timing)  # type: ignore[arg-type]
+        vectors = [tuple(row) for row in frame.tolist()]
+        p, p1, p2, p3 = reference_displace(vectors, (*a, 0.0), (*b, 0.0))
+        tangent, rate, rate2, ratio = arc_length_geometry(p1, p2, p3, xp=math)
+        heading = 0.3 + (math.atan2(tangent[1], tangent[0]) - 0.3 + math.pi) % (2 * math.pi) - math.pi
+        slow = reference_at(tangent, rate, rate2, position=p, heading=heading, **timing)
+        assert q == ratio
+        for field in ("time", "arc_length", "position", "velocity", "acceleration", "heading", "speed",
+                      "turn_rate", "turn_acceleration", "vertical_rate"):  # fmt: skip
+            np.testing.assert_array_equal(getattr(fast, field), getattr(slow, field), err_msg=field)

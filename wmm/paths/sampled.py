@@ -17,6 +17,7 @@ import numpy as np
 
 from wmm.exceptions import check_positive
 from wmm.paths.deviation import DeviatedSeam, Frame, drawing_frame, seam_frame, tangent_rate3
+from wmm.paths.displaced_point import FRAME_SIZE
 from wmm.paths.frames import Vec, components, stacked
 from wmm.paths.seam import FloatArray, Seam
 
@@ -53,6 +54,8 @@ class SampledSeam:
         self._normals: list[list[float]] = []
         self._ups: list[list[float]] = []
         self._values: list[float] = []
+        self._frames: list[list[float]] = []  # the frames again, flat, for the per-period look-ups
+        self._headings: list[float] = []
         self._extend(0.0)
 
     @property
@@ -93,6 +96,8 @@ class SampledSeam:
             frames = np.stack([stacked(v) for v in drawing_frame(drawing, np)], axis=1)  # (n, 12, 3)
             self.frames = np.concatenate([self.frames, frames])
             self.headings = np.concatenate([self.headings, g.heading])
+            self._frames += frames.reshape(-1, FRAME_SIZE).tolist()
+            self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
         self.parameters = np.concatenate([self.parameters, parameters])
         self.positions = np.vstack([self.positions, positions])
@@ -128,31 +133,39 @@ class SampledSeam:
             The parameter [m] (interpolated linearly between samples) and the index of
             the sample before it. At an end of the seam, the end.
         """
-        j = min(max(int(guess), 0), len(self._values) - 2)
+        points, values = self._points, self._values  # extended in place by _extend
+        cx, cy, cz = centre
+        if direction is None:
+            tangents = self._tangents
+
+            def side(k: int) -> float:
+                p, t = points[k], tangents[k]
+                return (p[0] - cx) * t[0] + (p[1] - cy) * t[1] + (p[2] - cz) * t[2]
+        else:
+            ax, ay, az = direction
+
+            def side(k: int) -> float:
+                p = points[k]
+                return (p[0] - cx) * ax + (p[1] - cy) * ay + (p[2] - cz) * az
+
+        j = min(max(int(guess), 0), len(values) - 2)
+        f0, f1 = side(j), side(j + 1)
         for _ in range(100000):
-            f0, f1 = self._side(j, centre, direction), self._side(j + 1, centre, direction)
             if f0 > 0.0 and j > 0:
                 j -= 1
+                f0, f1 = side(j), f0
             elif f1 < 0.0:
-                if j + 2 >= self.size and not self._extend(self.parameters[-1] + self._chunk):
-                    return float(self.parameters[-1]), self.size - 2
+                if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                    return float(values[-1]), len(values) - 2
                 j += 1
+                f0, f1 = f1, side(j + 1)
             else:
                 break
         if f0 > 0.0:  # before the start
-            return float(self.parameters[0]), 0
+            return float(values[0]), 0
         fraction = f0 / (f0 - f1) if f0 != f1 else 0.0
-        p0, p1 = self._values[j], self._values[j + 1]
+        p0, p1 = values[j], values[j + 1]
         return float(p0 + fraction * (p1 - p0)), j
-
-    def _side(self, j: int, centre: Vec, direction: Vec | None) -> float:
-        axis = self._tangents[j] if direction is None else direction
-        point = self._points[j]
-        return (
-            (point[0] - centre[0]) * axis[0]
-            + (point[1] - centre[1]) * axis[1]
-            + (point[2] - centre[2]) * axis[2]
-        )
 
     def interpolate(self, parameter: float, index: int) -> tuple[Vec, Vec, Vec]:
         """Position, N and U (float triples) at ``parameter`` [m], from samples index and index + 1."""
@@ -185,3 +198,11 @@ class SampledSeam:
         heading = self.headings[index] + w * (self.headings[index + 1] - self.headings[index])
         frame = tuple((row[0], row[1], row[2]) for row in rows)
         return frame, float(heading)  # type: ignore[return-value]
+
+    def flat_frame_at(self, parameter: float, index: int) -> tuple[list[float], float]:
+        """:meth:`frame_at` as one flat list of floats (the vectors one after the other), faster."""
+        p0, p1 = self._values[index], self._values[index + 1]
+        w = (parameter - p0) / (p1 - p0)
+        h0, h1 = self._headings[index], self._headings[index + 1]
+        rows = zip(self._frames[index], self._frames[index + 1], strict=True)
+        return [x + w * (y - x) for x, y in rows], h0 + w * (h1 - h0)

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,7 @@ DEFAULT_FIELD_OF_VIEW = 0.025
 DEFAULT_DEPTH_RANGE = 0.025
 
 _SLACK = 1e-9  # [s], for times such as 3 * 0.01
+_BLOCK = 256  # noise draws taken at a time
 
 
 @dataclass(frozen=True, slots=True)
@@ -120,11 +122,12 @@ class LaserScanner:
         self._next = -math.inf
         self._guess = 0
         self._table: SampledSeam | None = None
+        self._normals: list[float] = []  # the noise's next standard normal draws, last first
 
     def scan(
         self,
         time: float,
-        torch: np.ndarray,
+        torch: Sequence[float] | np.ndarray,
         heading: float,
         seam: Seam,
         *,
@@ -135,7 +138,7 @@ class LaserScanner:
 
         Args:
             time: now [s], not decreasing from call to call.
-            torch: the torch tip's true position W (3,) [m], world frame.
+            torch: the torch tip's true position W (3 floats or (3,)) [m], world frame.
             heading: the platform's true heading phi [rad].
             seam: the true seam.
             pose: the scanner's pose as the caller believes it now, returned with the reading.
@@ -155,10 +158,17 @@ class LaserScanner:
         return due
 
     def _expose(
-        self, time: float, torch: np.ndarray, heading: float, seam: Seam, pose: object, hint: float | None
+        self,
+        time: float,
+        torch: Sequence[float] | np.ndarray,
+        heading: float,
+        seam: Seam,
+        pose: object,
+        hint: float | None,
     ) -> LaserReading:
         c, s = math.cos(heading), math.sin(heading)
-        centre = (float(torch[0]) + self.lead * c, float(torch[1]) + self.lead * s, float(torch[2]))
+        x, y, z = torch
+        centre = (float(x) + self.lead * c, float(y) + self.lead * s, float(z))
         table = self._table
         if table is None or table.seam is not seam:
             table = self._table = SampledSeam(seam)
@@ -179,6 +189,12 @@ class LaserScanner:
         if reason:
             return LaserReading(time, math.nan, math.nan, False, reason, pose)
         if self.noise > 0.0:
-            lateral += self.noise * float(self._rng.standard_normal())
-            vertical += self.noise * float(self._rng.standard_normal())
+            lateral += self.noise * self._normal()
+            vertical += self.noise * self._normal()
         return LaserReading(time, lateral, vertical, True, "", pose)
+
+    def _normal(self) -> float:
+        """The generator's next standard normal draw (drawn by blocks: the same sequence, faster)."""
+        if not self._normals:
+            self._normals = self._rng.standard_normal(_BLOCK).tolist()[::-1]
+        return self._normals.pop()

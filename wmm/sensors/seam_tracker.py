@@ -30,22 +30,26 @@ nothing. Beyond ``lost_limit`` the seam is lost (:meth:`check` raises :class:`Se
 from __future__ import annotations
 
 import math
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass
 
 import numpy as np
 
 from wmm.exceptions import SeamLost, check_positive
-from wmm.paths.deviation import displace, reference_at
-from wmm.paths.frames import arc_length_geometry, dot
+from wmm.paths.displaced_point import displaced_reference
+from wmm.paths.frames import dot
 from wmm.paths.reference import SeamReference
 from wmm.paths.sampled import SampledSeam
 from wmm.paths.seam import FloatArray, Seam
 from wmm.sensors.laser_scanner import LaserReading
+from wmm.sensors.window_fit import WindowFit
 
 #: Default half-width of the fit's window [m of drawing].
 DEFAULT_WINDOW = 0.01
 #: Default blind distance after which the seam is lost [m of drawing]: twice a 50 mm gap.
 DEFAULT_LOST_LIMIT = 0.1
+#: A believed deviation at a point: its value [m], first [-] and second [1/m] derivatives by u.
+Deviation = tuple[float, float, float]
 
 
 @dataclass(frozen=True, slots=True)
@@ -83,6 +87,10 @@ class SeamTracker:
         self._u = np.empty(1024)
         self._values = np.empty((1024, 2))
         self._n = 0
+        self._us: list[float] = []  # the buffer again, as floats for the per-period fit
+        self._a: list[float] = []
+        self._b: list[float] = []
+        self._window = WindowFit(self.window)
         self._guess = 0
         self._time: float | None = None
         self._at = 0.0  # the believed reference's drawing arc length [m]
@@ -122,9 +130,13 @@ class SeamTracker:
         if self._n == self._u.size:
             self._u = np.concatenate([self._u, np.empty(self._u.size)])
             self._values = np.vstack([self._values, np.empty_like(self._values)])
+        a, b = dot(offset, normal), dot(offset, up)
         self._u[self._n] = u
-        self._values[self._n] = (dot(offset, normal), dot(offset, up))
+        self._values[self._n] = (a, b)
         self._n += 1
+        self._us.append(u)
+        self._a.append(a)
+        self._b.append(b)
         self.last_seen, self.blind = u, 0.0
 
     @property
@@ -144,27 +156,27 @@ class SeamTracker:
 
     # -- the believed seam ---------------------------------------------------------------
 
-    def estimate(self, u: float) -> tuple[FloatArray, FloatArray, bool]:
-        """The believed deviations at drawing arc length u [m]: (a, a', a'', 0), (b, ...), coasting."""
-        us, n, w = self._u, self._n, self.window
-        zeros = np.zeros(4)
+    def estimate(self, u: float) -> tuple[Deviation, Deviation, bool]:
+        """The believed deviations at drawing arc length u [m]: (a, a', a''), (b, b', b''), coasting."""
+        us, n, w = self._us, self._n, self.window
         if n == 0:
-            return zeros, zeros.copy(), True
-        i0 = int(np.searchsorted(us[:n], u - w, side="left"))
-        i1 = int(np.searchsorted(us[:n], u + w, side="right"))
+            return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), True
+        i0, i1 = bisect_left(us, u - w), bisect_right(us, u + w)
         behind = i0 < n and us[i0] <= u
         ahead = i1 > 0 and us[i1 - 1] >= u
         if i1 - i0 >= 3 and behind and ahead:
-            return (*_fit(us[i0:i1] - u, self._values[i0:i1], 2), False)
-        last = int(np.searchsorted(us[:n], u, side="right")) - 1  # the last point at or before u
+            fitted = self._window.fit(us, self._a, self._b, i0, i1, u)
+            if fitted is not None:
+                return (*fitted, False)
+            return (*_triples(_fit(self._u[i0:i1] - u, self._values[i0:i1], 2)), False)
+        last = bisect_right(us, u) - 1  # the last point at or before u
         if 0 <= last < n - 1:  # a stretch without readings: a line across it
-            lo = int(np.searchsorted(us[:n], us[last] - w, side="left"))
-            hi = int(np.searchsorted(us[:n], us[last + 1] + w, side="right"))
+            lo, hi = bisect_left(us, us[last] - w), bisect_right(us, us[last + 1] + w)
         elif last == n - 1:  # beyond the last reading: extrapolate the last estimate
-            lo, hi = int(np.searchsorted(us[:n], us[last] - 2.0 * w, side="left")), n
+            lo, hi = bisect_left(us, us[last] - 2.0 * w), n
         else:  # before the first reading
-            lo, hi = 0, int(np.searchsorted(us[:n], us[0] + 2.0 * w, side="right"))
-        return (*_fit(us[lo:hi] - u, self._values[lo:hi], 1), True)
+            lo, hi = 0, bisect_right(us, us[0] + 2.0 * w)
+        return (*_triples(_fit(self._u[lo:hi] - u, self._values[lo:hi], 1)), True)
 
     def predicted_std(self, u: float, noise: float) -> float:
         """Predicted standard deviation [m] of the seen estimate at u for reading noise ``noise`` [m rms]."""
@@ -185,21 +197,22 @@ class SeamTracker:
         table = self._table
         u = min(max(self._at, 0.0), table.end)
         a, b, self.coasting = self.estimate(u)
-        self.deviation = (float(a[0]), float(b[0]))
-        frame, drawn = table.frame_at(u, table.index_near(u))
-        horizontal = (float(a[0]), float(a[1]), float(a[2]), float(a[3]))
-        vertical = (float(b[0]), float(b[1]), float(b[2]), float(b[3]))
-        p, p1, p2, p3 = displace(frame, horizontal, vertical)
-        tangent, rate, rate2, self._ratio = arc_length_geometry(p1, p2, p3, xp=math)
-        step = math.atan2(tangent[1], tangent[0]) - drawn
-        heading = drawn + (step + math.pi) % (2.0 * math.pi) - math.pi
-        return reference_at(tangent, rate, rate2, position=p, heading=heading, speed=speed,
-                            time=time, arc_length=speed * time)  # fmt: skip
+        self.deviation = (a[0], b[0])
+        frame, drawn = table.flat_frame_at(u, table.index_near(u))
+        reference, self._ratio = displaced_reference(frame, drawn, a, b, speed=speed, time=time,
+                                                     arc_length=speed * time)  # fmt: skip
+        return reference
 
     @property
     def arc_length(self) -> float:
         """The drawing's arc length [m] of the latest believed reference."""
         return self._at
+
+
+def _triples(fitted: tuple[FloatArray, FloatArray]) -> tuple[Deviation, Deviation]:
+    """The (value, first, second derivative) floats of both columns of a :func:`_fit`."""
+    a, b = fitted
+    return (float(a[0]), float(a[1]), float(a[2])), (float(b[0]), float(b[1]), float(b[2]))
 
 
 def _fit(d: FloatArray, values: FloatArray, degree: int) -> tuple[FloatArray, FloatArray]:

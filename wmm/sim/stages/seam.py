@@ -234,7 +234,7 @@ class LaserStage(SeamStage):
         pose = ScanPose((torch[0] + lead * c, torch[1] + lead * s, torch[2]), math.atan2(s, c))
         tracker = self.tracker
         hint = float(truth.reference.arc_length)  # which turn of a circle the torch is on
-        scan = self.scanner.scan(truth.time, np.array(torch), pose.heading, truth.seam, pose=pose, hint=hint)
+        scan = self.scanner.scan(truth.time, torch, pose.heading, truth.seam, pose=pose, hint=hint)
         for reading in scan:
             tracker.add(reading)
         self.blind = tracker.blind

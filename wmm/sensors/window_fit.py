@@ -1,0 +1,111 @@
+"""A least-squares quadratic over a window sliding along a sorted buffer: :class:`WindowFit`.
+
+The believed seam (:class:`~wmm.sensors.SeamTracker`) fits, every control period, a
+quadratic in (u_i - u) to the buffer's points within a window around u, two columns at
+once (the horizontal and the vertical deviation). From one period to the next the
+window slides by about one reading: refitting its few tens of points in Python costs
+tens of microseconds, while keeping the fit's power sums and adding the points that
+enter and removing those that leave costs a few.
+
+The sums are taken in x = (u_i - o) / scale about an origin o near the window, so
+they are of order one and their round-off stays at a few ulps; the origin moves to
+u (and the sums are taken afresh) whenever u is more than ``scale`` from it, and
+every :data:`REFRESH` updates, which bounds the round-off that adding and removing
+accumulates. The fit is the same least-squares problem as one made from scratch
+(solved by cofactors of the normal matrix), so it agrees with it to round-off.
+"""
+
+from __future__ import annotations
+
+#: Updates after which the sums are taken afresh.
+REFRESH = 64
+
+
+class WindowFit:
+    """Power sums of the points ``[lo, hi)`` of a buffer, and their quadratic fit.
+
+    Args:
+        scale: the length [m] the abscissae are scaled by (the window's half-width).
+    """
+
+    def __init__(self, scale: float) -> None:
+        self.scale = scale
+        self._inv = 1.0 / scale
+        self.clear()
+
+    def clear(self) -> None:
+        """Forget the window."""
+        self.lo = self.hi = 0
+        self._origin = 0.0
+        self._updates = 0
+        self._sums = [0.0] * 11  # s1..s4, a0..a2, b0..b2 (s0 = hi - lo), then unused
+
+    def fit(
+        self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float
+    ) -> tuple[tuple[float, float, float], tuple[float, float, float]] | None:
+        """The quadratic fit of points [lo, hi) at u: (a, da/du, d2a/du2), (b, ...); None if singular.
+
+        Args:
+            us: the buffer's abscissae [m], sorted.
+            a: its first column [m].
+            b: its second column [m].
+            lo: first point of the window.
+            hi: one past its last point (hi - lo >= 3).
+            u: where the fit is evaluated [m].
+        """
+        self._move(us, a, b, lo, hi, u)
+        s1, s2, s3, s4, ta0, ta1, ta2, tb0, tb1, tb2 = self._sums[:10]
+        s0 = float(hi - lo)
+        c00, c01, c02 = s2 * s4 - s3 * s3, s2 * s3 - s1 * s4, s1 * s3 - s2 * s2
+        c11, c12, c22 = s0 * s4 - s2 * s2, s1 * s2 - s0 * s3, s0 * s2 - s1 * s1
+        det = s0 * c00 + s1 * c01 + s2 * c02
+        if abs(det) <= 1e-12 * s0 * s2 * s4:
+            return None
+        inv, x = self._inv, (u - self._origin) * self._inv
+        out = []
+        for t0, t1, t2 in ((ta0, ta1, ta2), (tb0, tb1, tb2)):
+            k0 = (c00 * t0 + c01 * t1 + c02 * t2) / det
+            k1 = (c01 * t0 + c11 * t1 + c12 * t2) / det
+            k2 = (c02 * t0 + c12 * t1 + c22 * t2) / det
+            out.append((k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv * inv))
+        return out[0], out[1]
+
+    def _move(self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float) -> None:
+        """Bring the sums to the points [lo, hi): slide them, or take them afresh about u."""
+        fresh = (
+            hi <= self.lo or lo >= self.hi or abs(u - self._origin) > self.scale or self._updates >= REFRESH
+        )
+        if fresh:
+            self._origin, self._updates = u, 0
+            self._sums = [0.0] * 11
+            self.lo = self.hi = lo
+        sums, origin, inv = self._sums, self._origin, self._inv
+        while self.hi < hi:
+            _add(sums, (us[self.hi] - origin) * inv, a[self.hi], b[self.hi], 1.0)
+            self.hi += 1
+        while self.hi > hi:
+            self.hi -= 1
+            _add(sums, (us[self.hi] - origin) * inv, a[self.hi], b[self.hi], -1.0)
+        while self.lo < lo:
+            _add(sums, (us[self.lo] - origin) * inv, a[self.lo], b[self.lo], -1.0)
+            self.lo += 1
+        while self.lo > lo:
+            self.lo -= 1
+            _add(sums, (us[self.lo] - origin) * inv, a[self.lo], b[self.lo], 1.0)
+        self._updates += 1
+
+
+def _add(sums: list[float], x: float, a: float, b: float, sign: float) -> None:
+    """Add (sign 1) or remove (sign -1) the point x with values a, b to the power sums."""
+    x2 = x * x
+    sx, sx2, sa, sb = sign * x, sign * x2, sign * a, sign * b
+    sums[0] += sx
+    sums[1] += sx2
+    sums[2] += sx2 * x
+    sums[3] += sx2 * x2
+    sums[4] += sa
+    sums[5] += sa * x
+    sums[6] += sa * x2
+    sums[7] += sb
+    sums[8] += sb * x
+    sums[9] += sb * x2
