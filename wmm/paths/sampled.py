@@ -49,12 +49,15 @@ class SampledSeam:
         self.tack: FloatArray = np.empty(0)
         self.frames: FloatArray = np.empty((0, 12, 3))  # a drawing's Frame (deviation.drawing_frame)
         self.headings: FloatArray = np.empty(0)
-        self._points: list[list[float]] = []
-        self._tangents: list[list[float]] = []
-        self._normals: list[list[float]] = []
-        self._ups: list[list[float]] = []
+        # the samples again for the per-period look-ups: flat lists of floats (3 a sample for vectors)
+        self._points: list[float] = []
+        self._tangents: list[float] = []
+        self._normals: list[float] = []
+        self._ups: list[float] = []
         self._values: list[float] = []
-        self._frames: list[list[float]] = []  # the frames again, flat, for the per-period look-ups
+        self._visible: list[bool] = []
+        self._tack: list[float] = []
+        self._flat_frames: FloatArray = np.empty((0, FRAME_SIZE))
         self._headings: list[float] = []
         self._extend(0.0)
 
@@ -96,7 +99,7 @@ class SampledSeam:
             frames = np.stack([stacked(v) for v in drawing_frame(drawing, np)], axis=1)  # (n, 12, 3)
             self.frames = np.concatenate([self.frames, frames])
             self.headings = np.concatenate([self.headings, g.heading])
-            self._frames += frames.reshape(-1, FRAME_SIZE).tolist()
+            self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
             self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
         self.parameters = np.concatenate([self.parameters, parameters])
@@ -106,11 +109,13 @@ class SampledSeam:
         self.ups = np.vstack([self.ups, ups])
         self.visible = np.concatenate([self.visible, visible])
         self.tack = np.concatenate([self.tack, tack])
-        self._points += positions.tolist()  # plain floats for the scalar look-ups
-        self._tangents += g.tangent.tolist()
-        self._normals += normals.tolist()
-        self._ups += ups.tolist()
+        self._points += positions.reshape(-1).tolist()  # plain floats for the scalar look-ups, x y z x ...
+        self._tangents += g.tangent.reshape(-1).tolist()
+        self._normals += normals.reshape(-1).tolist()
+        self._ups += ups.reshape(-1).tolist()
         self._values += parameters.tolist()
+        self._visible += visible.tolist()
+        self._tack += tack.tolist()
 
     def index_near(self, parameter: float) -> int:
         """Index of the sample at or before ``parameter`` [m], sampling further if needed."""
@@ -139,14 +144,18 @@ class SampledSeam:
             tangents = self._tangents
 
             def side(k: int) -> float:
-                p, t = points[k], tangents[k]
-                return (p[0] - cx) * t[0] + (p[1] - cy) * t[1] + (p[2] - cz) * t[2]
+                i = 3 * k
+                return (
+                    (points[i] - cx) * tangents[i]
+                    + (points[i + 1] - cy) * tangents[i + 1]
+                    + (points[i + 2] - cz) * tangents[i + 2]
+                )
         else:
             ax, ay, az = direction
 
             def side(k: int) -> float:
-                p = points[k]
-                return (p[0] - cx) * ax + (p[1] - cy) * ay + (p[2] - cz) * az
+                i = 3 * k
+                return (points[i] - cx) * ax + (points[i + 1] - cy) * ay + (points[i + 2] - cz) * az
 
         j = min(max(int(guess), 0), len(values) - 2)
         f0, f1 = side(j), side(j + 1)
@@ -171,19 +180,14 @@ class SampledSeam:
         """Position, N and U (float triples) at ``parameter`` [m], from samples index and index + 1."""
         p0, p1 = self._values[index], self._values[index + 1]
         w = (parameter - p0) / (p1 - p0)
-        a, b = self._points[index], self._points[index + 1]
-        position = (a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2]))
-        n0, n1 = self._normals[index], self._normals[index + 1]
-        u0, u1 = self._ups[index], self._ups[index + 1]
-        normal = (n0[0] + w * (n1[0] - n0[0]), n0[1] + w * (n1[1] - n0[1]), n0[2] + w * (n1[2] - n0[2]))
-        up = (u0[0] + w * (u1[0] - u0[0]), u0[1] + w * (u1[1] - u0[1]), u0[2] + w * (u1[2] - u0[2]))
-        return position, normal, up
+        i = 3 * index
+        return _lerp(self._points, i, w), _lerp(self._normals, i, w), _lerp(self._ups, i, w)
 
     def features(self, parameter: float, index: int) -> tuple[bool, float]:
         """Whether the groove is visible, and the tack's height [m], at ``parameter`` (nearer sample)."""
         p0 = self._values[index]
         k = index if parameter - p0 < 0.5 * self.step else index + 1
-        return bool(self.visible[k]), float(self.tack[k])
+        return self._visible[k], self._tack[k]
 
     def frame_at(self, parameter: float, index: int) -> tuple[Frame, float]:
         """A drawing's moving frame (float triples, see ``drawing_frame``) and heading [rad] at ``parameter``.
@@ -203,6 +207,12 @@ class SampledSeam:
         """:meth:`frame_at` as one flat list of floats (the vectors one after the other), faster."""
         p0, p1 = self._values[index], self._values[index + 1]
         w = (parameter - p0) / (p1 - p0)
+        a = self._flat_frames[index]
         h0, h1 = self._headings[index], self._headings[index + 1]
-        rows = zip(self._frames[index], self._frames[index + 1], strict=True)
-        return [x + w * (y - x) for x, y in rows], h0 + w * (h1 - h0)
+        return (a + w * (self._flat_frames[index + 1] - a)).tolist(), h0 + w * (h1 - h0)
+
+
+def _lerp(values: list[float], i: int, w: float) -> Vec:
+    """The vector at flat offset i, moved a fraction w towards the next sample's (offset i + 3)."""
+    x, y, z, x1, y1, z1 = values[i : i + 6]
+    return x + w * (x1 - x), y + w * (y1 - y), z + w * (z1 - z)
