@@ -12,8 +12,10 @@ from laser_reference import displace as reference_displace
 
 import wmm.sim.simulator as simulator
 from wmm.control.factory import make_controller
+from wmm.paths import ArcSeam, StraightSeam
 from wmm.paths.displaced_point import displaced_reference
 from wmm.paths.frames import arc_length_geometry
+from wmm.paths.sampled import SampledSeam
 from wmm.sensors.window_fit import WindowFit
 from wmm.sim import preset, simulate, with_seam_deviation
 from wmm.sim.stages.seam import SeamStage
@@ -91,13 +93,17 @@ def test_window_fit_slides_to_the_fit_from_scratch(rng: np.random.Generator) -> 
             assert dda == pytest.approx(expected[column][2], abs=1e-9)
 
 
-def test_displaced_reference_is_the_generic_chain_rules(rng: np.random.Generator) -> None:
+@pytest.mark.parametrize("straight", [False, True])
+def test_displaced_reference_is_the_generic_chain_rules(straight: bool, rng: np.random.Generator) -> None:
     timing = {"speed": 0.1, "time": 2.0, "arc_length": 0.2}
     for _ in range(50):
         frame = rng.normal(size=(12, 3))
         frame[1] /= np.linalg.norm(frame[1])  # a unit tangent
+        if straight:  # a straight drawing's frame: no derivatives, the terms left out
+            frame[[2, 3, 5, 6, 7, 9, 10, 11]] = 0.0
         a, b = tuple(rng.normal(0.0, 0.005, 3).tolist()), tuple(rng.normal(0.0, 0.005, 3).tolist())
-        fast, q = displaced_reference(frame.reshape(-1).tolist(), 0.3, a, b, **timing)  # type: ignore[arg-type]
+        flat = frame.reshape(-1).tolist()
+        fast, q = displaced_reference(flat, 0.3, a, b, straight=straight, **timing)  # type: ignore[arg-type]
         vectors = [tuple(row) for row in frame.tolist()]
         p, p1, p2, p3 = reference_displace(vectors, (*a, 0.0), (*b, 0.0))
         tangent, rate, rate2, ratio = arc_length_geometry(p1, p2, p3, xp=math)
@@ -107,3 +113,16 @@ def test_displaced_reference_is_the_generic_chain_rules(rng: np.random.Generator
         for field in ("time", "arc_length", "position", "velocity", "acceleration", "heading", "speed",
                       "turn_rate", "turn_acceleration", "vertical_rate"):  # fmt: skip
             np.testing.assert_array_equal(getattr(fast, field), getattr(slow, field), err_msg=field)
+
+
+def test_sampled_seam_flat_frame_is_its_frame_and_knows_a_straight_drawing() -> None:
+    straight = SampledSeam(StraightSeam([0.1, -0.2, 0.05], 0.5, 0.1, slope=0.1, length=3.0))
+    arc = SampledSeam(ArcSeam([0.0, 0.0, 0.1], 0.3, 0.15, 0.1))
+    assert straight.straight and not arc.straight
+    for table in (straight, arc):
+        for parameter in (0.0, 0.01234, 0.5, 0.9):
+            index = table.index_near(parameter)
+            frame, heading = table.frame_at(parameter, index)
+            flat, flat_heading = table.flat_frame_at(parameter, index)
+            assert flat == [x for vector in frame for x in vector]
+            assert flat_heading == heading

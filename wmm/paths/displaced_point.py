@@ -34,6 +34,7 @@ def displaced_reference(
     speed: float,
     time: float,
     arc_length: float,
+    straight: bool = False,
 ) -> tuple[SeamReference, float]:
     """The reference at one point of the drawing displaced by a N + b U, and ds/du there.
 
@@ -46,6 +47,8 @@ def displaced_reference(
         speed: welding speed along the displaced seam [m/s].
         time: the reference's time [s].
         arc_length: the reference's arc length [m].
+        straight: whether the frame's derivatives are all zero (a straight drawing):
+            then their terms, zeros, are left out (the same result, faster).
 
     Returns:
         The reference (float fields, (3,) vectors) and q = |dp/du| [-].
@@ -57,17 +60,22 @@ def displaced_reference(
     b0, b1, b2 = vertical
     # p and its derivatives by u (Leibniz), horizontal then vertical, as deviation.displace adds them
     p = (px + a0 * nx + b0 * ux, py + a0 * ny + b0 * uy, pz + a0 * nz + b0 * uz)
-    d1x = tx + a1 * nx + a0 * n1x + b1 * ux + b0 * u1x
-    d1y = ty + a1 * ny + a0 * n1y + b1 * uy + b0 * u1y
-    d1z = tz + a1 * nz + a0 * n1z + b1 * uz + b0 * u1z
-    c1, c2 = 2.0 * a1, 2.0 * b1
-    d2x = t1x + a2 * nx + c1 * n1x + a0 * n2x + b2 * ux + c2 * u1x + b0 * u2x
-    d2y = t1y + a2 * ny + c1 * n1y + a0 * n2y + b2 * uy + c2 * u1y + b0 * u2y
-    d2z = t1z + a2 * nz + c1 * n1z + a0 * n2z + b2 * uz + c2 * u1z + b0 * u2z
-    e2, e1, f2, f1 = 3.0 * a2, 3.0 * a1, 3.0 * b2, 3.0 * b1
-    d3x = t2x + e2 * n1x + e1 * n2x + a0 * n3x + f2 * u1x + f1 * u2x + b0 * u3x
-    d3y = t2y + e2 * n1y + e1 * n2y + a0 * n3y + f2 * u1y + f1 * u2y + b0 * u3y
-    d3z = t2z + e2 * n1z + e1 * n2z + a0 * n3z + f2 * u1z + f1 * u2z + b0 * u3z
+    if straight:
+        d1x, d1y, d1z = tx + a1 * nx + b1 * ux, ty + a1 * ny + b1 * uy, tz + a1 * nz + b1 * uz
+        d2x, d2y, d2z = a2 * nx + b2 * ux, a2 * ny + b2 * uy, a2 * nz + b2 * uz
+        d3x = d3y = d3z = 0.0
+    else:
+        d1x = tx + a1 * nx + a0 * n1x + b1 * ux + b0 * u1x
+        d1y = ty + a1 * ny + a0 * n1y + b1 * uy + b0 * u1y
+        d1z = tz + a1 * nz + a0 * n1z + b1 * uz + b0 * u1z
+        c1, c2 = 2.0 * a1, 2.0 * b1
+        d2x = t1x + a2 * nx + c1 * n1x + a0 * n2x + b2 * ux + c2 * u1x + b0 * u2x
+        d2y = t1y + a2 * ny + c1 * n1y + a0 * n2y + b2 * uy + c2 * u1y + b0 * u2y
+        d2z = t1z + a2 * nz + c1 * n1z + a0 * n2z + b2 * uz + c2 * u1z + b0 * u2z
+        e2, e1, f2, f1 = 3.0 * a2, 3.0 * a1, 3.0 * b2, 3.0 * b1
+        d3x = t2x + e2 * n1x + e1 * n2x + a0 * n3x + f2 * u1x + f1 * u2x + b0 * u3x
+        d3y = t2y + e2 * n1y + e1 * n2y + a0 * n3y + f2 * u1y + f1 * u2y + b0 * u3y
+        d3z = t2z + e2 * n1z + e1 * n2z + a0 * n3z + f2 * u1z + f1 * u2z + b0 * u3z
     # by the displaced seam's own arc length s (frames.arc_length_geometry)
     q = math.sqrt(d1x * d1x + d1y * d1y + d1z * d1z)
     inv = 1.0 / q

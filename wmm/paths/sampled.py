@@ -23,6 +23,7 @@ from wmm.paths.seam import FloatArray, Seam
 
 STEP = 5e-4  # [m] between samples
 CHUNK = 1.0  # [m] of parameter added at a time
+_DERIVATIVES = [2, 3, 5, 6, 7, 9, 10, 11]  # the derivatives' rows in a drawing's frame
 
 
 class SampledSeam:
@@ -32,6 +33,8 @@ class SampledSeam:
         seam: the seam sampled.
         step: spacing of the samples [m of parameter].
         end: the parameter's end [m] (``math.inf`` for a seam without end).
+        straight: for a seam that is not deviated, whether the frame's derivatives
+            (:meth:`frame_at`) are zero in every sample so far (a straight seam).
     """
 
     def __init__(self, seam: Seam, *, step: float = STEP, chunk: float = CHUNK) -> None:
@@ -59,6 +62,7 @@ class SampledSeam:
         self._tack: list[float] = []
         self._flat_frames: FloatArray = np.empty((0, FRAME_SIZE))
         self._headings: list[float] = []
+        self.straight = not self._deviated  # no derivative of the frame in any sample so far
         self._extend(0.0)
 
     @property
@@ -100,6 +104,7 @@ class SampledSeam:
             self.frames = np.concatenate([self.frames, frames])
             self.headings = np.concatenate([self.headings, g.heading])
             self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
+            self.straight = self.straight and not np.any(frames[:, _DERIVATIVES])
             self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
         self.parameters = np.concatenate([self.parameters, parameters])

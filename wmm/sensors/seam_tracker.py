@@ -199,8 +199,8 @@ class SeamTracker:
         a, b, self.coasting = self.estimate(u)
         self.deviation = (a[0], b[0])
         frame, drawn = table.flat_frame_at(u, table.index_near(u))
-        reference, self._ratio = displaced_reference(frame, drawn, a, b, speed=speed, time=time,
-                                                     arc_length=speed * time)  # fmt: skip
+        timing = {"speed": speed, "time": time, "arc_length": speed * time}
+        reference, self._ratio = displaced_reference(frame, drawn, a, b, straight=table.straight, **timing)
         return reference
 
     @property

@@ -38,7 +38,7 @@ class WindowFit:
         self.lo = self.hi = 0
         self._origin = 0.0
         self._updates = 0
-        self._sums = [0.0] * 11  # s1..s4, a0..a2, b0..b2 (s0 = hi - lo), then unused
+        self._sums = [0.0] * 10  # s1..s4, a0..a2, b0..b2 (s0 = hi - lo)
 
     def fit(
         self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float
@@ -54,7 +54,7 @@ class WindowFit:
             u: where the fit is evaluated [m].
         """
         self._move(us, a, b, lo, hi, u)
-        s1, s2, s3, s4, ta0, ta1, ta2, tb0, tb1, tb2 = self._sums[:10]
+        s1, s2, s3, s4, ta0, ta1, ta2, tb0, tb1, tb2 = self._sums
         s0 = float(hi - lo)
         c00, c01, c02 = s2 * s4 - s3 * s3, s2 * s3 - s1 * s4, s1 * s3 - s2 * s2
         c11, c12, c22 = s0 * s4 - s2 * s2, s1 * s2 - s0 * s3, s0 * s2 - s1 * s1
@@ -62,13 +62,20 @@ class WindowFit:
         if abs(det) <= 1e-12 * s0 * s2 * s4:
             return None
         inv, x = self._inv, (u - self._origin) * self._inv
-        out = []
-        for t0, t1, t2 in ((ta0, ta1, ta2), (tb0, tb1, tb2)):
-            k0 = (c00 * t0 + c01 * t1 + c02 * t2) / det
-            k1 = (c01 * t0 + c11 * t1 + c12 * t2) / det
-            k2 = (c02 * t0 + c12 * t1 + c22 * t2) / det
-            out.append((k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv * inv))
-        return out[0], out[1]
+        inv2 = inv * inv
+        # the coefficients k0 + k1 x + k2 x^2 of each column, then its value and derivatives at u
+        k0, k1, k2 = (
+            (c00 * ta0 + c01 * ta1 + c02 * ta2) / det,
+            (c01 * ta0 + c11 * ta1 + c12 * ta2) / det,
+            (c02 * ta0 + c12 * ta1 + c22 * ta2) / det,
+        )
+        a = (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
+        k0, k1, k2 = (
+            (c00 * tb0 + c01 * tb1 + c02 * tb2) / det,
+            (c01 * tb0 + c11 * tb1 + c12 * tb2) / det,
+            (c02 * tb0 + c12 * tb1 + c22 * tb2) / det,
+        )
+        return a, (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
 
     def _move(self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float) -> None:
         """Bring the sums to the points [lo, hi): slide them, or take them afresh about u."""
@@ -77,7 +84,7 @@ class WindowFit:
         )
         if fresh:
             self._origin, self._updates = u, 0
-            self._sums = [0.0] * 11
+            self._sums = [0.0] * 10
             self.lo = self.hi = lo
         sums, origin, inv = self._sums, self._origin, self._inv
         while self.hi < hi:
