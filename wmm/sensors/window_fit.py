@@ -69,13 +69,13 @@ class WindowFit:
             (c01 * ta0 + c11 * ta1 + c12 * ta2) / det,
             (c02 * ta0 + c12 * ta1 + c22 * ta2) / det,
         )
-        a = (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
+        across = (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
         k0, k1, k2 = (
             (c00 * tb0 + c01 * tb1 + c02 * tb2) / det,
             (c01 * tb0 + c11 * tb1 + c12 * tb2) / det,
             (c02 * tb0 + c12 * tb1 + c22 * tb2) / det,
         )
-        return a, (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
+        return across, (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
 
     def _move(self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float) -> None:
         """Bring the sums to the points [lo, hi): slide them, or take them afresh about u."""
