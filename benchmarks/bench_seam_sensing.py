@@ -5,8 +5,14 @@ lever-arm-aware QP on a seam deviating by ``sine:amplitude=0.005,period=1.0``, r
 three ways, interleaved over the repetitions: without a seam sensing stage (the
 controller is given the true seam: the peer), with the ideal stage (which only records
 the believed seam and the normal-plane errors) and with the laser scanner and the
-believed seam. Prints the median wall times and the ratios to the peer; the target is
-at most 1.20 for the laser.
+believed seam. Times are CPU times (``time.process_time``: the machine may be shared)
+and the ratios are medians of each repetition's ratio to its own peer run; the stage's
+own time is what its ``sense`` and ``row`` took, per control period. The target is at
+most 1.20 for the laser.
+
+Twice: as :func:`wmm.sim.simulate` runs it (with the weld stage, whose closest point on
+the deviated seam is most of a run's time), and with the weld stage left out (the loop
+without it, so the seam stage's share is not hidden by it).
 """
 
 from __future__ import annotations
@@ -14,34 +20,90 @@ from __future__ import annotations
 import statistics
 import time
 
+import wmm.sim.simulator as simulator
 from wmm.control.qp import QPController, QPSettings
-from wmm.sim import preset, simulate, with_seam_deviation
+from wmm.sim import Scenario, preset, simulate, with_seam_deviation
+from wmm.sim.stages.stage import Stage
 
 REPETITIONS = 3
 DURATION = 60.0  # [s] simulated
 TARGET = 1.20
 
 
+class _Timed:
+    """Wraps a stage's ``sense`` and ``row`` to add up their CPU time [s]."""
+
+    def __init__(self, stage: Stage) -> None:
+        self.total = 0.0
+        for name in ("sense", "row"):
+            method = getattr(stage, name)
+
+            def timed(*args: object, method=method) -> object:  # noqa: ANN001
+                start = time.process_time()
+                try:
+                    return method(*args)
+                finally:
+                    self.total += time.process_time() - start
+
+            setattr(stage, name, timed)
+
+
+class _NoWeld(Stage):
+    name = "weld"
+
+
+def run(scenario: Scenario, *, weld: bool) -> tuple[float, float]:
+    """One run's CPU time [s] and its seam stage's own CPU time [s]."""
+    timers: list[_Timed] = []
+    make_stages, make_weld = simulator.seam_stages, simulator.weld_stage
+
+    def timed_stages(s: Scenario):  # noqa: ANN202
+        stages = make_stages(s)
+        timers.extend(_Timed(stage) for stage in stages)
+        return stages
+
+    simulator.seam_stages = timed_stages  # type: ignore[assignment]
+    if not weld:
+        simulator.weld_stage = lambda _: _NoWeld()  # type: ignore[assignment]
+    try:
+        controller = QPController(QPSettings.lever_arm_aware())
+        start = time.process_time()
+        simulate(scenario, controller)
+        elapsed = time.process_time() - start
+    finally:
+        simulator.seam_stages, simulator.weld_stage = make_stages, make_weld
+    return elapsed, sum(timer.total for timer in timers)
+
+
+def table(runs: dict[str, Scenario], *, weld: bool) -> None:
+    """Print one table of medians and ratios."""
+    times: dict[str, list[tuple[float, float]]] = {name: [] for name in runs}
+    for _ in range(REPETITIONS):
+        for name, scenario in runs.items():
+            times[name].append(run(scenario, weld=weld))
+    peers = [total for total, _ in times["no seam stage (peer)"]]
+    periods = DURATION / next(iter(runs.values())).control_period
+    print(f"\n{'with' if weld else 'without'} the weld stage")
+    print(
+        f"| run ({DURATION:g} s, lever, straight) | median CPU [s] | ratio to the peer | stage [us/period] |"
+    )
+    print("|---|---|---|---|")
+    for name, values in times.items():
+        ratio = statistics.median(total / peer for (total, _), peer in zip(values, peers, strict=True))
+        own = statistics.median(stage for _, stage in values) / periods * 1e6
+        print(f"| {name} | {statistics.median(t for t, _ in values):.2f} | {ratio:.3f} | {own:.0f} |")
+
+
 def main() -> None:
-    """Print the table of medians and ratios."""
+    """Print the tables, with and without the weld stage."""
     deviated = with_seam_deviation(preset("straight", duration=DURATION), "sine:amplitude=0.005,period=1.0")
     runs = {
         "no seam stage (peer)": deviated.with_changes(drawing=None),
         "ideal stage": deviated,
         "laser stage": deviated.with_changes(seam_sensor="laser"),
     }
-    times: dict[str, list[float]] = {name: [] for name in runs}
-    for _ in range(REPETITIONS):
-        for name, scenario in runs.items():
-            controller = QPController(QPSettings.lever_arm_aware())
-            start = time.perf_counter()
-            simulate(scenario, controller)
-            times[name].append(time.perf_counter() - start)
-    peer = statistics.median(times["no seam stage (peer)"])
-    print(f"| run ({DURATION:g} s, lever, straight) | median [s] | ratio to the peer |")
-    print("|---|---|---|")
-    for name, values in times.items():
-        print(f"| {name} | {statistics.median(values):.2f} | {statistics.median(values) / peer:.3f} |")
+    table(runs, weld=False)
+    table(runs, weld=True)
     print(f"target: laser stage at most {TARGET:.2f} x the peer")
 
 

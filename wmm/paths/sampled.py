@@ -143,36 +143,32 @@ class SampledSeam:
             The parameter [m] (interpolated linearly between samples) and the index of
             the sample before it. At an end of the seam, the end.
         """
-        points, values = self._points, self._values  # extended in place by _extend
+        xs, values = self._points, self._values  # extended in place by _extend
         cx, cy, cz = centre
-        if direction is None:
-            tangents = self._tangents
-
-            def side(k: int) -> float:
-                i = 3 * k
-                return (
-                    (points[i] - cx) * tangents[i]
-                    + (points[i + 1] - cy) * tangents[i + 1]
-                    + (points[i + 2] - cz) * tangents[i + 2]
-                )
-        else:
-            ax, ay, az = direction
-
-            def side(k: int) -> float:
-                i = 3 * k
-                return (points[i] - cx) * ax + (points[i + 1] - cy) * ay + (points[i + 2] - cz) * az
-
+        # sample k is xs[3 k : 3 k + 3] and the plane's normal there ns[stride k : stride k + 3]
+        ns, stride = (self._tangents, 3) if direction is None else (list(direction), 0)
         j = min(max(int(guess), 0), len(values) - 2)
-        f0, f1 = side(j), side(j + 1)
+        i, a = 3 * j, stride * j
+        f0 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
+        i, a = i + 3, a + stride
+        f1 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
         for _ in range(100000):
-            if f0 > 0.0 and j > 0:
+            if f0 > 0.0 and j > 0:  # the crossing is behind sample j
                 j -= 1
-                f0, f1 = side(j), f0
-            elif f1 < 0.0:
+                i, a = 3 * j, stride * j
+                f0, f1 = (
+                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
+                    f0,
+                )
+            elif f1 < 0.0:  # beyond sample j + 1
                 if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
                     return float(values[-1]), len(values) - 2
                 j += 1
-                f0, f1 = f1, side(j + 1)
+                i, a = 3 * j + 3, stride * (j + 1)
+                f0, f1 = (
+                    f1,
+                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
+                )
             else:
                 break
         if f0 > 0.0:  # before the start
@@ -187,6 +183,14 @@ class SampledSeam:
         w = (parameter - p0) / (p1 - p0)
         i = 3 * index
         return _lerp(self._points, i, w), _lerp(self._normals, i, w), _lerp(self._ups, i, w)
+
+    def position_at(self, parameter: float, index: int) -> Vec:
+        """The position of :meth:`interpolate` alone."""
+        p0, p1 = self._values[index], self._values[index + 1]
+        w = (parameter - p0) / (p1 - p0)
+        points, i = self._points, 3 * index
+        x, y, z = points[i], points[i + 1], points[i + 2]
+        return x + w * (points[i + 3] - x), y + w * (points[i + 4] - y), z + w * (points[i + 5] - z)
 
     def features(self, parameter: float, index: int) -> tuple[bool, float]:
         """Whether the groove is visible, and the tack's height [m], at ``parameter`` (nearer sample)."""
@@ -219,5 +223,5 @@ class SampledSeam:
 
 def _lerp(values: list[float], i: int, w: float) -> Vec:
     """The vector at flat offset i, moved a fraction w towards the next sample's (offset i + 3)."""
-    x, y, z, x1, y1, z1 = values[i : i + 6]
-    return x + w * (x1 - x), y + w * (y1 - y), z + w * (z1 - z)
+    x, y, z = values[i], values[i + 1], values[i + 2]
+    return x + w * (values[i + 3] - x), y + w * (values[i + 4] - y), z + w * (values[i + 5] - z)

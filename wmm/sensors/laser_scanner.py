@@ -175,7 +175,7 @@ class LaserScanner:
             start = seam.project(centre) if hint is None else hint + self.lead
             self._guess = table.crossing(centre, None, table.index_near(start))[1]
         parameter, self._guess = table.crossing(centre, (c, s, 0.0), self._guess)
-        point, _, _ = table.interpolate(parameter, self._guess)
+        point = table.position_at(parameter, self._guess)
         visible, tack = table.features(parameter, self._guess)
         dx, dy = point[0] - centre[0], point[1] - centre[1]
         lateral, vertical = -s * dx + c * dy, point[2] - centre[2] + tack
