@@ -33,8 +33,9 @@ class SampledSeam:
         seam: the seam sampled.
         step: spacing of the samples [m of parameter].
         end: the parameter's end [m] (``math.inf`` for a seam without end).
-        straight: for a seam that is not deviated, whether the frame's derivatives
-            (:meth:`frame_at`) are zero in every sample so far (a straight seam).
+        straight: for a seam that is not deviated, whether its frame (:meth:`frame_at`)
+            is the same in every sample so far but for the position, its derivatives
+            zero (a straight seam).
     """
 
     def __init__(self, seam: Seam, *, step: float = STEP, chunk: float = CHUNK) -> None:
@@ -63,6 +64,7 @@ class SampledSeam:
         self._flat_frames: FloatArray = np.empty((0, FRAME_SIZE))
         self._headings: list[float] = []
         self.straight = not self._deviated  # no derivative of the frame in any sample so far
+        self._constant: list[float] = []
         self._extend(0.0)
 
     @property
@@ -104,7 +106,10 @@ class SampledSeam:
             self.frames = np.concatenate([self.frames, frames])
             self.headings = np.concatenate([self.headings, g.heading])
             self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
+            first = self._flat_frames[0, 3:]
             self.straight = self.straight and not np.any(frames[:, _DERIVATIVES])
+            self.straight = self.straight and bool(np.all(self._flat_frames[:, 3:] == first))
+            self._constant = first.tolist()  # the frame but for the position, when straight
             self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
         self.parameters = np.concatenate([self.parameters, parameters])
@@ -216,8 +221,10 @@ class SampledSeam:
         """:meth:`frame_at` as one flat list of floats (the vectors one after the other), faster."""
         p0, p1 = self._values[index], self._values[index + 1]
         w = (parameter - p0) / (p1 - p0)
-        a = self._flat_frames[index]
         h0, h1 = self._headings[index], self._headings[index + 1]
+        if self.straight:  # the rest of the frame is the same in both samples: x + w (x - x) = x
+            return [*_lerp(self._points, 3 * index, w), *self._constant], h0 + w * (h1 - h0)
+        a = self._flat_frames[index]
         return (a + w * (self._flat_frames[index + 1] - a)).tolist(), h0 + w * (h1 - h0)
 
 
