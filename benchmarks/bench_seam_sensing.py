@@ -1,14 +1,14 @@
 """Benchmark the seam sensing stage: a 60 s run with the laser scanner against the same run without it.
 
-Run: ``python benchmarks/bench_seam_sensing.py``. The ``straight`` preset with the
-lever-arm-aware QP on a seam deviating by ``sine:amplitude=0.005,period=1.0``, run
-three ways, interleaved over the repetitions: without a seam sensing stage (the
-controller is given the true seam: the peer), with the ideal stage (which only records
-the believed seam and the normal-plane errors) and with the laser scanner and the
-believed seam. Times are CPU times (``time.process_time``: the machine may be shared)
-and the ratios are medians of each repetition's ratio to its own peer run; the stage's
-own time is what its ``sense`` and ``row`` took, per control period. The target is at
-most 1.20 for the laser.
+Run: ``python benchmarks/bench_seam_sensing.py [--repetitions N] [--without-weld-only]``.
+The ``straight`` preset with the lever-arm-aware QP on a seam deviating by
+``sine:amplitude=0.005,period=1.0``, run three ways, interleaved over the repetitions:
+without a seam sensing stage (the controller is given the true seam: the peer), with
+the ideal stage (which only records the believed seam and the normal-plane errors) and
+with the laser scanner and the believed seam. Times are CPU times
+(``time.process_time``: the machine may be shared) and the ratios are medians of each
+repetition's ratio to its own peer run; the stage's own time is what its ``sense`` and
+``row`` took, per control period. The target is at most 1.20 for the laser.
 
 Twice: as :func:`wmm.sim.simulate` runs it (with the weld stage, whose closest point on
 the deviated seam is most of a run's time), and with the weld stage left out (the loop
@@ -17,6 +17,7 @@ without it, so the seam stage's share is not hidden by it).
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import time
 
@@ -75,10 +76,10 @@ def run(scenario: Scenario, *, weld: bool) -> tuple[float, float]:
     return elapsed, sum(timer.total for timer in timers)
 
 
-def table(runs: dict[str, Scenario], *, weld: bool) -> None:
+def table(runs: dict[str, Scenario], *, weld: bool, repetitions: int) -> None:
     """Print one table of medians and ratios."""
     times: dict[str, list[tuple[float, float]]] = {name: [] for name in runs}
-    for _ in range(REPETITIONS):
+    for _ in range(repetitions):
         for name, scenario in runs.items():
             times[name].append(run(scenario, weld=weld))
     peers = [total for total, _ in times["no seam stage (peer)"]]
@@ -96,14 +97,19 @@ def table(runs: dict[str, Scenario], *, weld: bool) -> None:
 
 def main() -> None:
     """Print the tables, with and without the weld stage."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repetitions", type=int, default=REPETITIONS, help="runs of each kind")
+    parser.add_argument("--without-weld-only", action="store_true", help="skip the table with the weld stage")
+    options = parser.parse_args()
     deviated = with_seam_deviation(preset("straight", duration=DURATION), "sine:amplitude=0.005,period=1.0")
     runs = {
         "no seam stage (peer)": deviated.with_changes(drawing=None),
         "ideal stage": deviated,
         "laser stage": deviated.with_changes(seam_sensor="laser"),
     }
-    table(runs, weld=False)
-    table(runs, weld=True)
+    table(runs, weld=False, repetitions=options.repetitions)
+    if not options.without_weld_only:
+        table(runs, weld=True, repetitions=options.repetitions)
     print(f"target: laser stage at most {TARGET:.2f} x the peer")
 
 
