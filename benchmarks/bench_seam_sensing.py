@@ -21,59 +21,44 @@ import argparse
 import statistics
 import time
 
-import wmm.sim.simulator as simulator
 from wmm.control.qp import QPController, QPSettings
-from wmm.sim import Scenario, preset, simulate, with_seam_deviation
-from wmm.sim.stages.stage import Stage
+from wmm.robot import load_robot
+from wmm.sim import Kernel, Scenario, preset, with_seam_deviation
+from wmm.sim.stages import IdealActuation, Stage, TerrainStage, seam_stages, weld_stage
 
 REPETITIONS = 3
 DURATION = 60.0  # [s] simulated
 TARGET = 1.20
+ROBOT = load_robot()
 
 
-class _Timed:
-    """Wraps a stage's ``sense`` and ``row`` to add up their CPU time [s]."""
+def timed(stage: Stage, totals: list[float]) -> Stage:
+    """``stage`` with its ``sense`` and ``row`` adding their CPU time [s] to ``totals[0]``."""
+    for name in ("sense", "row"):
+        method = getattr(stage, name)
 
-    def __init__(self, stage: Stage) -> None:
-        self.total = 0.0
-        for name in ("sense", "row"):
-            method = getattr(stage, name)
+        def wrapper(*args: object, method=method) -> object:  # noqa: ANN001
+            start = time.process_time()
+            try:
+                return method(*args)
+            finally:
+                totals[0] += time.process_time() - start
 
-            def timed(*args: object, method=method) -> object:  # noqa: ANN001
-                start = time.process_time()
-                try:
-                    return method(*args)
-                finally:
-                    self.total += time.process_time() - start
-
-            setattr(stage, name, timed)
-
-
-class _NoWeld(Stage):
-    name = "weld"
+        setattr(stage, name, wrapper)
+    return stage
 
 
 def run(scenario: Scenario, *, weld: bool) -> tuple[float, float]:
-    """One run's CPU time [s] and its seam stage's own CPU time [s]."""
-    timers: list[_Timed] = []
-    make_stages, make_weld = simulator.seam_stages, simulator.weld_stage
-
-    def timed_stages(s: Scenario):  # noqa: ANN202
-        stages = make_stages(s)
-        timers.extend(_Timed(stage) for stage in stages)
-        return stages
-
-    simulator.seam_stages = timed_stages  # type: ignore[assignment]
-    if not weld:
-        simulator.weld_stage = lambda _: _NoWeld()  # type: ignore[assignment]
-    try:
-        controller = QPController(QPSettings.lever_arm_aware())
-        start = time.process_time()
-        simulate(scenario, controller)
-        elapsed = time.process_time() - start
-    finally:
-        simulator.seam_stages, simulator.weld_stage = make_stages, make_weld
-    return elapsed, sum(timer.total for timer in timers)
+    """One run's CPU time [s] and its seam stage's own CPU time [s], the stages as ``simulate`` has them."""
+    totals = [0.0]
+    stages = (*(timed(stage, totals) for stage in seam_stages(scenario)), TerrainStage(scenario))
+    if weld:
+        stages += (weld_stage(scenario),)
+    controller = QPController(QPSettings.lever_arm_aware())
+    kernel = Kernel(scenario, controller, ROBOT, stages=stages, actuation=IdealActuation())
+    start = time.process_time()
+    kernel.run()
+    return time.process_time() - start, totals[0]
 
 
 def table(runs: dict[str, Scenario], *, weld: bool, repetitions: int) -> None:

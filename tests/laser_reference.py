@@ -1,12 +1,13 @@
-"""A frozen copy of the laser seam sensor before it was made fast (scanner, believed seam, recording).
+"""A frozen copy of the laser seam sensor before it was made fast (the scanner and the believed seam).
 
-Kept only for tests/test_laser_speed.py, which checks that a laser run with the fast
-stage records the same seam columns and summary, to round-off, as one with this
+Kept only for tests/test_laser_fast.py, which checks that a laser run with the fast
+sensor records the same seam columns and summary, to round-off, as one with this
 copy. Do not edit it: it is the record of the old behaviour. It is the scanner's
-exposure, the sampled seam's look-ups, the tracker (its buffer, fit and believed
-reference), the normal-plane error and the stage's recording and summary as they
-were, with the deviated seam's drawing-frame helpers (the third tangent derivative by
-a central difference) they used.
+exposure, the sampled seam's look-ups and the tracker (its buffer, fit and believed
+reference) as they were, with the deviated seam's drawing-frame helpers (the third
+tangent derivative by a central difference) they used; the stage around them, its
+recording and summary, is the live one (the speed-up left it alone). If the tracker's
+algorithm changes (not its speed), freeze its new slow version here.
 """
 
 # ruff: noqa
@@ -14,10 +15,8 @@ a central difference) they used.
 
 from __future__ import annotations
 
-import copy
 import math
 from collections import deque
-from collections.abc import Mapping
 
 import numpy as np
 
@@ -40,13 +39,12 @@ from wmm.paths.reference import SeamReference
 from wmm.paths.seam import Seam
 from wmm.sensors.laser_scanner import LaserReading, LaserScanner
 from wmm.sensors.seam_tracker import ScanPose
-from wmm.sim.stages.stage import Stage
+from wmm.sim.stages.seam import LaserStage
 
 _DIFFERENCE_STEP = 1e-4
 STEP = 5e-4
 CHUNK = 1.0
 _SLACK = 1e-9
-SETTLE_TIME = 10.0
 DEFAULT_WINDOW = 0.01
 DEFAULT_LOST_LIMIT = 0.1
 
@@ -575,104 +573,17 @@ def _fit(d: FloatArray, values: FloatArray, degree: int) -> tuple[FloatArray, Fl
     return out[:, 0], out[:, 1]
 
 
-class ReferenceLaserStage(Stage):
-    """The laser stage as it was (its recording and summary included)."""
+class ReferenceLaserStage(LaserStage):
+    """The laser stage with the scanner and the tracker as they were (the stage's own recording is live).
 
-    name = "seam sensor"
-    kind = "laser"
-
-    def __init__(self, drawing: Seam, columns, scanner: LaserScanner | None = None) -> None:
-        self.drawing = drawing
-        self.columns = columns
-        self._row = (math.nan,) * len(columns)
-        self.coasting, self.blind = False, 0.0
-        self.template = ReferenceLaserScanner(scanner if scanner is not None else LaserScanner())
-        self.tracker = ReferenceSeamTracker(drawing)
-        self.scanner = copy.deepcopy(self.template)
-        self.lost_at = None
-
-    def sense(self, truth: Truth, belief: Belief) -> None:
-        """Write the belief's reference (and errors) from the sensor; record the torch's error."""
-        if truth.sample:
-            self.measure(truth, belief)
-        self.hold(belief)
-        reference = belief.reference
-        x, y, z = reference.position.tolist()
-        lateral, vertical = normal_plane_error(truth.state.torch_xyz(), truth.reference)
-        self._row = (x, y, z, lateral, vertical, 1.0 if self.coasting else 0.0, self.blind)
-
-    def row(self) -> tuple[float, ...]:
-        """This sample's believed seam point, normal-plane errors and flags."""
-        return self._row
-
-    def _base_summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
-        """RMS and peak of the normal-plane error after :data:`SETTLE_TIME` [m]; coasting and blindness."""
-        t = columns["t"]
-        after = t >= SETTLE_TIME
-        error = np.hypot(columns["seam_error_lateral"], columns["seam_error_vertical"])[after]
-        lateral = np.abs(columns["seam_error_lateral"][after])
-        finite = error[np.isfinite(error)]
-        summary["seam_sensor"] = self.kind
-        summary["seam_error_rms_after_10s"] = float(np.sqrt(np.mean(finite**2))) if finite.size else None
-        summary["seam_error_peak_after_10s"] = float(finite.max()) if finite.size else None
-        vertical = np.abs(columns["seam_error_vertical"][after])
-        summary["seam_lateral_peak_after_10s"] = float(np.nanmax(lateral)) if lateral.size else None
-        summary["seam_vertical_peak_after_10s"] = float(np.nanmax(vertical)) if vertical.size else None
-        summary["seam_coasting_samples"] = int(np.count_nonzero(columns["seam_coasting"] > 0.5))
-        summary["seam_blind_max"] = float(np.nanmax(columns["seam_blind"])) if t.size else 0.0
-
-    def reset(self, truth: Truth, belief: Belief) -> None:
-        """Copy and reseed the scanner, empty the tracker."""
-        self.scanner = copy.deepcopy(self.template)
-        self.scanner.reset()
-        self.tracker.reset()
-        self.lost_at = None
-        self._reference: SeamReference = self.tracker.reference(0.0)
-
-    def measure(self, truth: Truth, belief: Belief) -> None:
-        """Scan, map the due readings into the world, and rebuild the believed reference."""
-        state = truth.state
-        _, _, c, s = state.planar_pose()
-        torch = state.torch_xyz()
-        lead = self.scanner.lead
-        pose = ScanPose((torch[0] + lead * c, torch[1] + lead * s, torch[2]), math.atan2(s, c))
-        tracker = self.tracker
-        hint = float(truth.reference.arc_length)  # which turn of a circle the torch is on
-        scan = self.scanner.scan(truth.time, np.array(torch), pose.heading, truth.seam, pose=pose, hint=hint)
-        for reading in scan:
-            tracker.add(reading)
-        self.blind = tracker.blind
-        if tracker.lost:
-            self.lost_at = tracker.last_seen
-            tracker.check()
-        self._reference = tracker.reference(truth.time)
-        self.coasting = tracker.coasting
-
-    def hold(self, belief: Belief) -> None:
-        """Track the believed seam."""
-        belief.reference = self._reference
-
-    def summarize(self, columns: Mapping[str, np.ndarray], summary: dict[str, object]) -> None:
-        """The base summary, and where the seam was lost (the drawing's arc length [m]), if it was."""
-        self._base_summarize(columns, summary)
-        summary["seam_lost_at"] = self.lost_at
-
-
-def normal_plane_error(torch: tuple[float, float, float], reference: SeamReference) -> tuple[float, float]:
-    """The torch's offset from the true seam in the plane normal to it: (along N, along U) [m].
-
-    The offset from the reference point with its component along the seam's tangent
-    removed; N is the horizontal normal (left of the travel), U = T x N. Exact to the
-    along-seam offset squared times the curvature over 2.
+    The stage's recording and summary (``SeamStage``) did not change with the speed-up;
+    only what feeds them did: the scanner, the sampled seams and the believed seam.
     """
-    vx, vy, vz = reference.velocity.tolist()
-    speed = math.sqrt(vx * vx + vy * vy + vz * vz)
-    tx, ty, tz = vx / speed, vy / speed, vz / speed
-    px, py, pz = reference.position.tolist()
-    dx, dy, dz = torch[0] - px, torch[1] - py, torch[2] - pz
-    along = dx * tx + dy * ty + dz * tz
-    dx, dy, dz = dx - along * tx, dy - along * ty, dz - along * tz
-    h = math.hypot(tx, ty)
-    nx, ny = -ty / h, tx / h
-    ux, uy, uz = -tz * ny, tz * nx, tx * ny - ty * nx  # T x N with N = (nx, ny, 0)
-    return dx * nx + dy * ny, dx * ux + dy * uy + dz * uz
+
+    def __init__(self, drawing: Seam, scanner: LaserScanner | None = None) -> None:
+        super().__init__(drawing, scanner)
+        self.tracker = ReferenceSeamTracker(drawing)
+
+    def reset(self, truth, belief) -> None:
+        super().reset(truth, belief)
+        self.scanner = ReferenceLaserScanner(self.template)

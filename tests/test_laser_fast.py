@@ -36,7 +36,7 @@ SEAM_KEYS = (
 def _laser_run(name: str, spec: str, duration: float, monkeypatch: pytest.MonkeyPatch | None = None):
     scenario = with_seam_deviation(preset(name, duration=duration), spec).with_changes(seam_sensor="laser")
     if monkeypatch is not None:  # the frozen stage in place of the scenario's
-        stage = ReferenceLaserStage(scenario.drawn_seam, SeamStage.columns, scenario.laser_scanner)
+        stage = ReferenceLaserStage(scenario.drawn_seam, scenario.laser_scanner)
         monkeypatch.setattr(simulator, "seam_stages", lambda _: (stage,))
     return simulate(scenario, make_controller("lever", scenario))
 

@@ -4,11 +4,13 @@
 :class:`TerrainStage` says what the controller is told of the floor;
 :class:`IdealActuation` applies the command exactly; :class:`PrototypeSensing` and
 :class:`ServoActuation` are the emulated prototype's sensors and servo loops;
-:class:`WeldStage` strikes the arc, weaves and measures the weld (:mod:`wmm.weld`).
+:class:`WeldStage` strikes the arc, weaves and measures the weld (:mod:`wmm.weld`);
+:func:`seam_stages` is a scenario's seam sensing stage (:mod:`wmm.sim.stages.seam`).
 """
 
 from wmm.sim.stages.actuation import IdealActuation
 from wmm.sim.stages.prototype import PrototypeSensing, ServoActuation
+from wmm.sim.stages.seam import seam_stages
 from wmm.sim.stages.stage import Actuation, Stage
 from wmm.sim.stages.terrain import TerrainStage
 from wmm.sim.stages.weld import WeldStage, weld_stage
@@ -21,5 +23,6 @@ __all__ = [
     "Stage",
     "TerrainStage",
     "WeldStage",
+    "seam_stages",
     "weld_stage",
 ]
