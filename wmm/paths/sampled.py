@@ -17,11 +17,13 @@ import numpy as np
 
 from wmm.exceptions import check_positive
 from wmm.paths.deviation import DeviatedSeam, Frame, drawing_frame, seam_frame, tangent_rate3
+from wmm.paths.displaced_point import FRAME_SIZE
 from wmm.paths.frames import Vec, components, stacked
 from wmm.paths.seam import FloatArray, Seam
 
 STEP = 5e-4  # [m] between samples
 CHUNK = 1.0  # [m] of parameter added at a time
+_DERIVATIVES = [2, 3, 5, 6, 7, 9, 10, 11]  # the derivatives' rows in a drawing's frame
 
 
 class SampledSeam:
@@ -31,6 +33,9 @@ class SampledSeam:
         seam: the seam sampled.
         step: spacing of the samples [m of parameter].
         end: the parameter's end [m] (``math.inf`` for a seam without end).
+        straight: for a seam that is not deviated, whether its frame (:meth:`frame_at`)
+            is the same in every sample so far but for the position, its derivatives
+            zero (a straight seam).
     """
 
     def __init__(self, seam: Seam, *, step: float = STEP, chunk: float = CHUNK) -> None:
@@ -48,11 +53,18 @@ class SampledSeam:
         self.tack: FloatArray = np.empty(0)
         self.frames: FloatArray = np.empty((0, 12, 3))  # a drawing's Frame (deviation.drawing_frame)
         self.headings: FloatArray = np.empty(0)
-        self._points: list[list[float]] = []
-        self._tangents: list[list[float]] = []
-        self._normals: list[list[float]] = []
-        self._ups: list[list[float]] = []
+        # the samples again for the per-period look-ups: flat lists of floats (3 a sample for vectors)
+        self._points: list[float] = []
+        self._tangents: list[float] = []
+        self._normals: list[float] = []
+        self._ups: list[float] = []
         self._values: list[float] = []
+        self._visible: list[bool] = []
+        self._tack: list[float] = []
+        self._flat_frames: FloatArray = np.empty((0, FRAME_SIZE))
+        self._headings: list[float] = []
+        self.straight = not self._deviated  # no derivative of the frame in any sample so far
+        self._constant: list[float] = []
         self._extend(0.0)
 
     @property
@@ -93,6 +105,12 @@ class SampledSeam:
             frames = np.stack([stacked(v) for v in drawing_frame(drawing, np)], axis=1)  # (n, 12, 3)
             self.frames = np.concatenate([self.frames, frames])
             self.headings = np.concatenate([self.headings, g.heading])
+            self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
+            first = self._flat_frames[0, 3:]
+            self.straight = self.straight and not np.any(frames[:, _DERIVATIVES])
+            self.straight = self.straight and bool(np.all(self._flat_frames[:, 3:] == first))
+            self._constant = first.tolist()  # the frame but for the position, when straight
+            self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
         self.parameters = np.concatenate([self.parameters, parameters])
         self.positions = np.vstack([self.positions, positions])
@@ -101,11 +119,13 @@ class SampledSeam:
         self.ups = np.vstack([self.ups, ups])
         self.visible = np.concatenate([self.visible, visible])
         self.tack = np.concatenate([self.tack, tack])
-        self._points += positions.tolist()  # plain floats for the scalar look-ups
-        self._tangents += g.tangent.tolist()
-        self._normals += normals.tolist()
-        self._ups += ups.tolist()
+        self._points += positions.reshape(-1).tolist()  # plain floats for the scalar look-ups, x y z x ...
+        self._tangents += g.tangent.reshape(-1).tolist()
+        self._normals += normals.reshape(-1).tolist()
+        self._ups += ups.reshape(-1).tolist()
         self._values += parameters.tolist()
+        self._visible += visible.tolist()
+        self._tack += tack.tolist()
 
     def index_near(self, parameter: float) -> int:
         """Index of the sample at or before ``parameter`` [m], sampling further if needed."""
@@ -128,49 +148,60 @@ class SampledSeam:
             The parameter [m] (interpolated linearly between samples) and the index of
             the sample before it. At an end of the seam, the end.
         """
-        j = min(max(int(guess), 0), len(self._values) - 2)
+        xs, values = self._points, self._values  # extended in place by _extend
+        cx, cy, cz = centre
+        # sample k is xs[3 k : 3 k + 3] and the plane's normal there ns[stride k : stride k + 3]
+        ns, stride = (self._tangents, 3) if direction is None else (list(direction), 0)
+        j = min(max(int(guess), 0), len(values) - 2)
+        i, a = 3 * j, stride * j
+        f0 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
+        i, a = i + 3, a + stride
+        f1 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
         for _ in range(100000):
-            f0, f1 = self._side(j, centre, direction), self._side(j + 1, centre, direction)
-            if f0 > 0.0 and j > 0:
+            if f0 > 0.0 and j > 0:  # the crossing is behind sample j
                 j -= 1
-            elif f1 < 0.0:
-                if j + 2 >= self.size and not self._extend(self.parameters[-1] + self._chunk):
-                    return float(self.parameters[-1]), self.size - 2
+                i, a = 3 * j, stride * j
+                f0, f1 = (
+                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
+                    f0,
+                )
+            elif f1 < 0.0:  # beyond sample j + 1
+                if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                    return float(values[-1]), len(values) - 2
                 j += 1
+                i, a = 3 * j + 3, stride * (j + 1)
+                f0, f1 = (
+                    f1,
+                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
+                )
             else:
                 break
         if f0 > 0.0:  # before the start
-            return float(self.parameters[0]), 0
+            return float(values[0]), 0
         fraction = f0 / (f0 - f1) if f0 != f1 else 0.0
-        p0, p1 = self._values[j], self._values[j + 1]
+        p0, p1 = values[j], values[j + 1]
         return float(p0 + fraction * (p1 - p0)), j
-
-    def _side(self, j: int, centre: Vec, direction: Vec | None) -> float:
-        axis = self._tangents[j] if direction is None else direction
-        point = self._points[j]
-        return (
-            (point[0] - centre[0]) * axis[0]
-            + (point[1] - centre[1]) * axis[1]
-            + (point[2] - centre[2]) * axis[2]
-        )
 
     def interpolate(self, parameter: float, index: int) -> tuple[Vec, Vec, Vec]:
         """Position, N and U (float triples) at ``parameter`` [m], from samples index and index + 1."""
         p0, p1 = self._values[index], self._values[index + 1]
         w = (parameter - p0) / (p1 - p0)
-        a, b = self._points[index], self._points[index + 1]
-        position = (a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2]))
-        n0, n1 = self._normals[index], self._normals[index + 1]
-        u0, u1 = self._ups[index], self._ups[index + 1]
-        normal = (n0[0] + w * (n1[0] - n0[0]), n0[1] + w * (n1[1] - n0[1]), n0[2] + w * (n1[2] - n0[2]))
-        up = (u0[0] + w * (u1[0] - u0[0]), u0[1] + w * (u1[1] - u0[1]), u0[2] + w * (u1[2] - u0[2]))
-        return position, normal, up
+        i = 3 * index
+        return _lerp(self._points, i, w), _lerp(self._normals, i, w), _lerp(self._ups, i, w)
+
+    def position_at(self, parameter: float, index: int) -> Vec:
+        """The position of :meth:`interpolate` alone."""
+        p0, p1 = self._values[index], self._values[index + 1]
+        w = (parameter - p0) / (p1 - p0)
+        points, i = self._points, 3 * index
+        x, y, z = points[i], points[i + 1], points[i + 2]
+        return x + w * (points[i + 3] - x), y + w * (points[i + 4] - y), z + w * (points[i + 5] - z)
 
     def features(self, parameter: float, index: int) -> tuple[bool, float]:
         """Whether the groove is visible, and the tack's height [m], at ``parameter`` (nearer sample)."""
         p0 = self._values[index]
         k = index if parameter - p0 < 0.5 * self.step else index + 1
-        return bool(self.visible[k]), float(self.tack[k])
+        return self._visible[k], self._tack[k]
 
     def frame_at(self, parameter: float, index: int) -> tuple[Frame, float]:
         """A drawing's moving frame (float triples, see ``drawing_frame``) and heading [rad] at ``parameter``.
@@ -185,3 +216,19 @@ class SampledSeam:
         heading = self.headings[index] + w * (self.headings[index + 1] - self.headings[index])
         frame = tuple((row[0], row[1], row[2]) for row in rows)
         return frame, float(heading)  # type: ignore[return-value]
+
+    def flat_frame_at(self, parameter: float, index: int) -> tuple[list[float], float]:
+        """:meth:`frame_at` as one flat list of floats (the vectors one after the other), faster."""
+        p0, p1 = self._values[index], self._values[index + 1]
+        w = (parameter - p0) / (p1 - p0)
+        h0, h1 = self._headings[index], self._headings[index + 1]
+        if self.straight:  # the rest of the frame is the same in both samples: x + w (x - x) = x
+            return [*_lerp(self._points, 3 * index, w), *self._constant], h0 + w * (h1 - h0)
+        a = self._flat_frames[index]
+        return (a + w * (self._flat_frames[index + 1] - a)).tolist(), h0 + w * (h1 - h0)
+
+
+def _lerp(values: list[float], i: int, w: float) -> Vec:
+    """The vector at flat offset i, moved a fraction w towards the next sample's (offset i + 3)."""
+    x, y, z = values[i], values[i + 1], values[i + 2]
+    return x + w * (values[i + 3] - x), y + w * (values[i + 4] - y), z + w * (values[i + 5] - z)

@@ -338,7 +338,7 @@ class LaserStage(SeamStage):
         self._drift = (math.hypot(xb - x_c, yb - y_c), law.wrap_angle(phib - phi))
         tracker = self.tracker
         hint = float(truth.reference.arc_length)  # which turn of a circle the torch is on
-        scan = self.scanner.scan(truth.time, np.array(torch), phi, truth.seam, pose=pose, hint=hint)
+        scan = self.scanner.scan(truth.time, torch, phi, truth.seam, pose=pose, hint=hint)
         rejected = tracker.rejected
         for reading in scan:
             tracker.add(reading)
