@@ -16,9 +16,9 @@ from wmm.paths import ArcSeam, StraightSeam
 from wmm.paths.displaced_point import displaced_reference
 from wmm.paths.frames import arc_length_geometry
 from wmm.paths.sampled import SampledSeam
+from wmm.sensors.odometry import WheelOdometry
 from wmm.sensors.window_fit import WindowFit
 from wmm.sim import preset, simulate, with_seam_deviation
-from wmm.sensors.odometry import WheelOdometry
 from wmm.sim.stages.seam import LaserStage, SeamStage
 
 SINE = "sine:amplitude=0.005,period=1.0"
