@@ -1,4 +1,8 @@
-"""Benchmark: the emulated experiment (4.2) of the straight seam, 60 s at the DSP's 5 ms and 10 ms."""
+"""Benchmark: the emulated experiment (4.2) of the straight seam, 60 s at the DSP's 5 ms and 10 ms.
+
+Timed in CPU time (``time.process_time``): the machine is shared, and wall time
+counts the other processes' turns.
+"""
 
 from __future__ import annotations
 
@@ -17,9 +21,9 @@ def bench(robot, period: float, settings: ExperimentSettings) -> float:
     scenario = preset("straight", robot=robot, duration=DURATION)
     times = []
     for _ in range(REPETITIONS):
-        start = time.perf_counter()
+        start = time.process_time()
         run_experiment(scenario, settings=settings, robot=robot)
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return statistics.median(times)
 
 
@@ -33,7 +37,7 @@ def main() -> None:
         ):
             run = bench(robot, period, settings)
             print(f"{label:34s} {period * 1e3:11.0f} {run:13.3f} {DURATION / run:17.0f}")
-    print(f"(medians of {REPETITIONS} repetitions; budget {BUDGET:g} s for the full run at 5 ms)")
+    print(f"(CPU time, medians of {REPETITIONS} repetitions; budget {BUDGET:g} s for the full run at 5 ms)")
 
 
 if __name__ == "__main__":
