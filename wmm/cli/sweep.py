@@ -49,6 +49,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     from wmm.cli.sweep_weld import register as register_weld
 
     register_weld(studies)
+    from wmm.cli.sweep_observer import register as register_observer
+
+    register_observer(studies)
     parser.set_defaults(handler=_need_study(parser))
 
 

@@ -6,14 +6,18 @@ fixed values, then its swept ones). :func:`build_scenario` turns a set into a
 (table 4-1), but with the start's deviations as parameters:
 
 - the platform starts at the origin with heading ``phi_r(0) - heading_offset``,
-  the arm at theta2 = theta3 = theta4 = 30 deg;
+  the arm at theta2 = theta3 = theta4 = 30 deg; on a floor (:mod:`wmm.sweep.floors`)
+  at the start's virtual joints, with theta4 = 30 deg - theta1(0) (link 4 level),
+  as :func:`wmm.sim.preset` starts on a floor;
 - the seam starts ``position_offset`` away from the torch tip, horizontally, in the
   direction ``position_direction`` measured from the seam's heading (0: ahead along
   the seam, pi/2: to its left), at the tip's height; the seam's heading is 30 deg.
 
 The defaults reproduce the thesis's start (``preset("straight")``): 5 mm in world x
 and 5 mm in world y, i.e. 7.07 mm at 45 deg in the world, 15 deg from the seam's
-heading; and 15 deg of heading.
+heading; and 15 deg of heading. With ``compensation`` ``"estimated"`` the tilt sensor
+has the calibration's residual bias (``tilt_bias``, by default that of ``wmm simulate``)
+and its noise seeded by the run's seed.
 """
 
 from __future__ import annotations
@@ -33,8 +37,10 @@ from wmm.paths.straight import StraightSeam
 from wmm.robot.model import load_robot
 from wmm.robot.state import RobotState
 from wmm.sensors.tilt import TiltSensor
+from wmm.sim.plant import Plant
 from wmm.sim.scenario import Scenario
-from wmm.terrain.sine import SineProfile
+from wmm.sim.stages.terrain_observer import DEFAULT_TILT_BIAS
+from wmm.sweep.floors import FLOOR_KINDS, ISO_CLASSES, build_floor
 from wmm.weld.procedure import default_procedure
 
 Value = float | str
@@ -110,10 +116,24 @@ PARAMETERS: Mapping[str, SweepParameter] = _parameters(
     SweepParameter("k5", 1.0, "-", "arm-reach gain (2.21)", positive=True),
     SweepParameter("speed", 0.1, "m/s", "welding speed v_r", positive=True),
     SweepParameter("arc_radius", 0.15, "m", "radius of the arc seam", positive=True),
+    SweepParameter("terrain", "sine", "-", "the floor's kind (wmm.sweep.floors); a sine of amplitude 0: flat",
+                   choices=FLOOR_KINDS),
     SweepParameter("terrain_amplitude", 0.0, "m", "amplitude of a sinusoidal floor (0: flat)", minimum=0.0),
     SweepParameter("terrain_period", 0.5, "m", "period of the floor, in travel", positive=True),
-    SweepParameter("compensation", "true", "-", "floor rates the arm is given: true, tilt-sensed, none",
+    SweepParameter("terrain_class", "A", "-", "ISO 8608 class of an iso8608 floor", choices=ISO_CLASSES),
+    SweepParameter("terrain_seed", 1.0, "-", "seed of an iso8608 floor's phases (an integer)", minimum=0.0),
+    SweepParameter("terrain_height", 0.002, "m", "rise of a step floor (negative: down)"),
+    SweepParameter("terrain_position", 0.5, "m", "a step's centre or a ramp's foot, in travel"),
+    SweepParameter("terrain_angle", math.radians(2.0), "rad", "slope of a ramp floor's climb"),
+    SweepParameter("terrain_length", 1.0, "m", "length of a ramp floor's climb, in travel", positive=True),
+    SweepParameter("compensation", "true", "-", "floor the controller is given: true, estimated, none",
                    choices=("true", "estimated", "off")),
+    SweepParameter("estimator", "observer", "-", "the floor's estimator with compensation estimated",
+                   choices=("observer", "chord", "integrating")),
+    SweepParameter("height_sensor", "none", "-", "the observer's torch height sensor",
+                   choices=("none", "through-arc", "laser")),
+    SweepParameter("tilt_bias", DEFAULT_TILT_BIAS, "rad",
+                   "the tilt sensor's bias with compensation estimated (default: the residual)"),
     SweepParameter("saturate", "off", "-", "clip wheel and arm rates to their limits", choices=("off", "on")),
     SweepParameter("duration", 60.0, "s", "simulated time", positive=True),
     SweepParameter("control_period", 0.01, "s", "controller period (zero-order hold)", positive=True),
@@ -167,8 +187,11 @@ def build_scenario(values: Mapping[str, Value], *, name: str = "sweep", seed: in
     v = full_values(values)
     robot = load_robot()
     pose = (0.0, 0.0, SEAM_HEADING - float(v["heading_offset"]))
-    q = robot.configuration(x=pose[0], y=pose[1], phi=pose[2], theta2=START_JOINTS[0],
-                            theta3=START_JOINTS[1], theta4=START_JOINTS[2])  # fmt: skip
+    terrain = build_floor(v)
+    d0, theta1 = (0.0, 0.0) if terrain is None else Plant(robot, terrain).terrain_joints(0.0)
+    joints = (START_JOINTS[0], START_JOINTS[1], START_JOINTS[2] - theta1)  # link 4 level, as the presets
+    q = robot.configuration(x=pose[0], y=pose[1], phi=pose[2], d0=d0, theta1=theta1, theta2=joints[0],
+                            theta3=joints[1], theta4=joints[2])  # fmt: skip
     torch = RobotState(robot, q).torch_position
     offset, direction = float(v["position_offset"]), SEAM_HEADING + float(v["position_direction"])
     start = torch + (offset * math.cos(direction), offset * math.sin(direction), 0.0)
@@ -179,8 +202,6 @@ def build_scenario(values: Mapping[str, Value], *, name: str = "sweep", seed: in
     else:
         side = "right" if robot.params["torch_side"] == "right" else "left"
         seam = ArcSeam(start, SEAM_HEADING, float(v["arc_radius"]), speed, turn=side)
-    amplitude = float(v["terrain_amplitude"])
-    terrain = SineProfile(amplitude, float(v["terrain_period"])) if amplitude > 0.0 else None
     gains = LyapunovGains(*(float(v[k]) for k in ("k1", "k2", "k3", "k4", "k5")))
     weave: dict[str, object] = {"weave.pattern": "none", "weave.amplitude": 0.0, "weave.frequency": 0.0}
     if float(v["weave_amplitude"]) > 0.0:
@@ -194,13 +215,17 @@ def build_scenario(values: Mapping[str, Value], *, name: str = "sweep", seed: in
         name=name,
         seam=seam,
         start_pose=pose,
-        start_joints=START_JOINTS,
+        start_joints=joints,
         duration=float(v["duration"]),
         control_period=float(v["control_period"]),
         integration_step=float(v["integration_step"]),
         terrain=terrain,
         compensation=str(v["compensation"]),  # type: ignore[arg-type]  # checked against the choices
-        tilt_sensor=TiltSensor(sample_period=float(v["control_period"]), seed=seed)
+        estimator=str(v["estimator"]),  # type: ignore[arg-type]  # checked against the choices
+        height_sensor=str(v["height_sensor"]),  # type: ignore[arg-type]  # checked against the choices
+        tilt_sensor=TiltSensor(
+            sample_period=float(v["control_period"]), bias=float(v["tilt_bias"]), seed=seed
+        )
         if v["compensation"] == "estimated"
         else None,
         saturate=v["saturate"] == "on",

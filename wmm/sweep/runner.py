@@ -11,11 +11,12 @@ run is a row with its error, and the table is the same on every engine.
 from __future__ import annotations
 
 import logging
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from concurrent.futures import Executor
 
 import numpy as np
 
+from wmm.exceptions import ParameterError
 from wmm.sim.scenario import Scenario
 from wmm.sweep.batch import batch_unsupported, simulate_batch
 from wmm.sweep.engine import Engine, TaskFailure
@@ -63,6 +64,8 @@ def run_sweep(
     scheduler: str | None = None,
     batch: bool = False,
     progress: bool | None = None,
+    task: Callable[[RunSpec], RunRecord] = run_spec,
+    metrics: tuple[str, ...] = METRICS,
 ) -> SweepTable:
     """Run every point of ``sweep`` and collect the table.
 
@@ -76,13 +79,18 @@ def run_sweep(
         batch: run the Lyapunov law on flat ground in closed form, vectorised
             (:mod:`wmm.sweep.batch`); other runs still go per run.
         progress: a bar on stderr: True, False, or None for a terminal and a long sweep.
+        task: what runs one spec (a picklable module-level function): :func:`run_spec`, or
+            a study's own, whose records hold ``metrics`` (``wmm.sweep.observer_study``).
+        metrics: the names of the task's records' metrics, in order (the table's columns).
 
     Returns:
         One row per run, in the sweep's order.
 
     Raises:
-        ParameterError: a bad engine or option.
+        ParameterError: a bad engine or option (the batch path with a task of one's own).
     """
+    if batch and (task is not run_spec or metrics != METRICS):
+        raise ParameterError("batch", batch, "False with a task or metrics other than run_spec's")
     chosen = make_engine(engine, workers=workers, scheduler=scheduler)
     specs = sweep.specs()
     records: list[RunRecord]
@@ -102,22 +110,30 @@ def run_sweep(
                 else:
                     records += list(outcome)
         else:
-            outcomes = chosen.map(run_spec, specs, progress=bar)
+            outcomes = chosen.map(task, specs, progress=bar)
             records = [
-                RunRecord.failed(spec.index, outcome.message) if isinstance(outcome, TaskFailure) else outcome
+                RunRecord.failed(spec.index, outcome.message, size=len(metrics))
+                if isinstance(outcome, TaskFailure)
+                else outcome
                 for spec, outcome in zip(specs, outcomes, strict=True)
             ]
     failed = sum(record.error is not None for record in records)
     if failed:
         logger.info("%d of %d runs failed", failed, len(records))
-    return table_of(sweep, specs, records)
+    return table_of(sweep, specs, records, metrics=metrics)
 
 
-def table_of(sweep: Sweep, specs: Sequence[RunSpec], records: Sequence[RunRecord]) -> SweepTable:
-    """The table of a sweep's records (in spec order)."""
+def table_of(
+    sweep: Sweep,
+    specs: Sequence[RunSpec],
+    records: Sequence[RunRecord],
+    *,
+    metrics: tuple[str, ...] = METRICS,
+) -> SweepTable:
+    """The table of a sweep's records (in spec order), whose metrics are named ``metrics``."""
     by_index = {record.index: record for record in records}
     rows = []
     for spec, point in zip(specs, sweep.points, strict=True):
         record = by_index[spec.index]
         rows.append((*point, *record.metrics, record.error))
-    return SweepTable(sweep.names, METRICS, tuple(rows))
+    return SweepTable(sweep.names, metrics, tuple(rows))

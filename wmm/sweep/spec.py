@@ -90,10 +90,13 @@ class RunRecord:
         return cls(index, tuple(_number(_metric(summary, name)) for name in METRICS))
 
     @classmethod
-    def failed(cls, index: int, error: BaseException | str) -> RunRecord:
-        """The record of a run that failed with ``error`` (an exception, or a message)."""
+    def failed(cls, index: int, error: BaseException | str, *, size: int | None = None) -> RunRecord:
+        """The record of a run that failed with ``error`` (an exception, or a message).
+
+        ``size`` is the number of metrics (None: those of :data:`METRICS`).
+        """
         message = error if isinstance(error, str) else f"{type(error).__name__}: {error}"
-        return cls(index, (None,) * len(METRICS), " ".join(message.split()))
+        return cls(index, (None,) * (len(METRICS) if size is None else size), " ".join(message.split()))
 
 
 def _metric(summary: Mapping[str, object], name: str) -> object:
