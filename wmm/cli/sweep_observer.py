@@ -158,11 +158,11 @@ def _run(args: argparse.Namespace, floor_sweep, drift_sweep):  # noqa: ANN001, A
                "progress": False if args.no_progress or args.quiet else None}  # fmt: skip
     target = Path(args.out) if args.out else DEFAULT_OUT
     with OutputFolder(target) as out:  # before the runs
-        floors = judge(run_sweep(floor_sweep, task=floor_run, metrics=FLOOR_METRICS + JUDGEMENT, **options))  # type: ignore[arg-type]
+        floors = judge(run_sweep(floor_sweep, task=floor_run, metrics=FLOOR_METRICS + JUDGEMENT, **options))
         written = floors.write(out, stem=FLOORS_STEM)
         drift = None
         if drift_sweep is not None:
-            drift = run_sweep(drift_sweep, task=drift_run, metrics=DRIFT_METRICS, **options)  # type: ignore[arg-type]
+            drift = run_sweep(drift_sweep, task=drift_run, metrics=DRIFT_METRICS, **options)
             written += drift.write(out, stem=DRIFT_STEM)
         written.append(write_observer_study_figure(floors, out / FIGURE, drift))
     return floors, drift, [target / path.name for path in written]

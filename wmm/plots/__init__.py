@@ -5,7 +5,8 @@
   :func:`comparison_figure`; an emulated experiment, :func:`write_experiment_figures`;
 - the studies: :func:`disturbance_figure` (:func:`wmm.dynamics.disturbance_study`),
   :func:`convergence_figure` (:func:`wmm.sweep.convergence_region`) and
-  :func:`lever_study_figure` (:func:`wmm.sweep.lever_arm_study`).
+  :func:`lever_study_figure` (:func:`wmm.sweep.lever_arm_study`) and
+  :func:`observer_study_figure` (``wmm sweep observer``, :func:`wmm.sweep.floor_points`).
 
 Plotting sits at the edge of wmm: the studies return data and this package draws
 it. Importing it does not import matplotlib; each figure function imports it when
@@ -26,6 +27,7 @@ from wmm.plots.experiment_figures import (
     write_experiment_figures,
 )
 from wmm.plots.lever_figure import lever_study_figure, write_lever_study_figure
+from wmm.plots.observer_figure import observer_study_figure, write_observer_study_figure
 from wmm.plots.seam_figure import seam_study_figure, write_seam_study_figure
 from wmm.plots.thesis_figures import (
     FIGURES,
@@ -53,6 +55,7 @@ __all__ = [
     "joint_angles_figure",
     "joint_rates_figure",
     "lever_study_figure",
+    "observer_study_figure",
     "seam_study_figure",
     "speeds_figure",
     "thesis_figures",
@@ -64,6 +67,7 @@ __all__ = [
     "write_disturbance_figure",
     "write_experiment_figures",
     "write_lever_study_figure",
+    "write_observer_study_figure",
     "write_seam_study_figure",
     "write_thesis_figures",
     "write_weld_figure",

@@ -46,7 +46,7 @@ def observer_study_figure(floors: SweepTable, drift: SweepTable | None = None) -
             where = labels.index((r["controller"], floor_label(r)))
             xs.append(where + (speeds.index(float(r["speed"])) - 0.5 * (len(speeds) - 1)) * width)  # type: ignore[arg-type]
             value = r[metric]
-            ys.append(STOPPED_MM if r["error"] is not None or value is None else max(float(value) * MM, 1e-4))  # type: ignore[arg-type]
+            ys.append(STOPPED_MM if r["error"] is not None or value is None else max(float(value) * MM, 1e-4))
         if xs:
             top.semilogy(xs, ys, linestyle="none", marker=marker, label=label, color=f"C{k}")
     top.axhline(0.3, color="0.3", linestyle=":", label="0.3 mm")

@@ -7,15 +7,29 @@
   :class:`DaskEngine`, or any ``concurrent.futures.Executor``), per run or through the
   closed-form batch path (:func:`simulate_batch`), into a :class:`SweepTable`;
 - studies: :func:`convergence_region`, :func:`gain_sensitivity`, :func:`terrain_sweep`,
-  :func:`lever_arm_study`; their figures are in :mod:`wmm.plots`.
+  :func:`lever_arm_study`, the terrain observer's (:func:`floor_points`, :func:`drift_points`,
+  :func:`floor_run`, :func:`drift_run`, :func:`judge`); their figures are in :mod:`wmm.plots`.
 """
 
 from wmm.sweep.batch import BATCH_COLUMNS, BatchResult, batch_unsupported, simulate_batch
 from wmm.sweep.dask_engine import DaskEngine
 from wmm.sweep.engine import Engine, TaskFailure
 from wmm.sweep.factory import ENGINES, make_engine
+from wmm.sweep.floors import FLOOR_KINDS, build_floor, floor_label, floor_spec
 from wmm.sweep.lever_study import LeverArmStudy, lever_arm_study
 from wmm.sweep.local import ExecutorEngine, ProcessEngine, SerialEngine
+from wmm.sweep.observer_study import (
+    DRIFT_METRICS,
+    FLOOR_METRICS,
+    JUDGEMENT,
+    drift_points,
+    drift_run,
+    drift_windows,
+    floor_points,
+    floor_run,
+    judge,
+)
+from wmm.sweep.observer_summary import describe_drift, describe_floors
 from wmm.sweep.parameters import PARAMETERS, SweepParameter, build_scenario, full_values
 from wmm.sweep.progress import Progress
 from wmm.sweep.runner import run_batch, run_sweep
@@ -31,10 +45,14 @@ __all__ = [
     "BATCH_COLUMNS",
     "BatchResult",
     "ConvergenceRegion",
+    "DRIFT_METRICS",
     "DaskEngine",
     "ENGINES",
     "Engine",
     "ExecutorEngine",
+    "FLOOR_KINDS",
+    "FLOOR_METRICS",
+    "JUDGEMENT",
     "LeverArmStudy",
     "METRICS",
     "PARAMETERS",
@@ -49,10 +67,21 @@ __all__ = [
     "TableFileError",
     "TaskFailure",
     "batch_unsupported",
+    "build_floor",
     "build_scenario",
     "convergence_region",
+    "describe_drift",
+    "describe_floors",
+    "drift_points",
+    "drift_run",
+    "drift_windows",
+    "floor_label",
+    "floor_points",
+    "floor_run",
+    "floor_spec",
     "full_values",
     "gain_sensitivity",
+    "judge",
     "lever_arm_study",
     "make_engine",
     "run_batch",

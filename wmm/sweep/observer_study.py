@@ -46,13 +46,14 @@ from wmm.sweep.table import SweepTable
 #: Welding speeds of the study [m/s].
 SPEEDS = (0.05, 0.1, 0.2)
 #: The floors: the values of the floor parameters of each (:mod:`wmm.sweep.floors`).
-FLOORS: tuple[dict[str, Value], ...] = (
-    *({"terrain": "sine", "terrain_period": p, "terrain_amplitude": a}
-      for p in (0.1, 0.2, 0.5, 1.0, 2.0) for a in (0.002, 0.005)),
-    *({"terrain": "iso8608", "terrain_class": c, "terrain_seed": 1.0} for c in ("A", "B", "C")),
-    *({"terrain": "step", "terrain_height": h} for h in (0.002, -0.002)),
-    *({"terrain": "ramp", "terrain_angle": math.radians(a)} for a in (2.0, -2.0)),
-)  # fmt: skip
+_SINES: list[dict[str, Value]] = [{"terrain": "sine", "terrain_period": p, "terrain_amplitude": a}
+                                  for p in (0.1, 0.2, 0.5, 1.0, 2.0) for a in (0.002, 0.005)]  # fmt: skip
+_ISO: list[dict[str, Value]] = [
+    {"terrain": "iso8608", "terrain_class": c, "terrain_seed": 1.0} for c in "ABC"
+]
+_STEPS: list[dict[str, Value]] = [{"terrain": "step", "terrain_height": h} for h in (0.002, -0.002)]
+_RAMPS: list[dict[str, Value]] = [{"terrain": "ramp", "terrain_angle": math.radians(a)} for a in (2.0, -2.0)]
+FLOORS: tuple[dict[str, Value], ...] = (*_SINES, *_ISO, *_STEPS, *_RAMPS)
 #: (compensation, height sensor) of each run of a floor.
 MODES = (("true", "none"), ("estimated", "none"), ("estimated", "through-arc"), ("off", "none"))
 #: The terrain preset's floor, the drift runs' (5 mm, 0.5 m).
@@ -168,7 +169,7 @@ def drift_run(spec: RunSpec) -> RunRecord:
     """One run of the drift sweep: :data:`DRIFT_METRICS`."""
     columns, stopped, error = _simulate(spec)
     values = spec.mapping
-    (a, b), (c, d) = drift_windows(float(values["duration"]))  # type: ignore[arg-type]
+    (a, b), (c, d) = drift_windows(float(values["duration"]))
     if columns is None:
         metrics: tuple[float | None, ...] = (None,) * 4 + (a, b, c, d, _number(stopped))
         flag = 0.0 if values["height_sensor"] != "none" else None
@@ -217,8 +218,7 @@ def judge(table: SweepTable) -> SweepTable:
             cells[at["meets_target"]] = 0.0 if peak is None else float(float(peak) <= bound)
             distance = row[at["peak_distance_after_2s"]]
             if distance is not None:
-                cells[at["distance_excess"]] = float(distance) - float(
-                    reference[at["peak_distance_after_2s"]]
-                )  # type: ignore[arg-type]
+                true_distance = float(reference[at["peak_distance_after_2s"]])  # type: ignore[arg-type]
+                cells[at["distance_excess"]] = float(distance) - true_distance
         rows.append(tuple(cells))
     return SweepTable(table.parameters, table.metrics, tuple(rows))

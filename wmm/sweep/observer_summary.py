@@ -49,7 +49,7 @@ def describe_floors(table: SweepTable) -> str:
     for r in rows:
         floor = (r["controller"], *(r[n] for n in TERRAIN_NAMES))
         floors[floor] = None
-        by_key[(*floor, r["speed"], r["compensation"], r["height_sensor"])] = r
+        by_key[floor + (r["speed"], r["compensation"], r["height_sensor"])] = r
     speed_text = " / ".join(f"{s:g}" for s in speeds)
     lines = [
         f"peak true |e3| [mm] at {speed_text} m/s; 'met': the issue's target "
