@@ -18,6 +18,7 @@ from wmm.paths import (
     SplineSeam,
     StraightSeam,
     corner_seam,
+    deviation_closest,
     parse_seam_deviation,
 )
 
@@ -188,3 +189,66 @@ def test_closest_all_declines_where_only_the_search_knows() -> None:
     assert corner_seam([0.0, 0.0, 0.1], 0.2, [0.5, 0.4], 0.02, SPEED).closest_all([[0.1, 0.0, 0.1]]) is None
     with pytest.raises(ParameterError, match="^points="):
         StraightSeam([0, 0, 0], 0.0, SPEED).closest_all([[0.0, math.nan, 0.0]])
+
+
+def _fitup(drawing: Seam) -> DeviatedSeam:
+    fitup = parse_seam_deviation("fitup:class=F,seed=3,length=2").profile
+    return DeviatedSeam(drawing, horizontal=fitup, vertical=fitup, extent=1.4)
+
+
+DEVIATED: dict[str, Callable[[], DeviatedSeam]] = {
+    "sine-line": _deviated_line,
+    "sine-arc": _deviated_arc,
+    "fitup-line": lambda: _fitup(StraightSeam([0.0, 0.3, 0.1], -0.7, SPEED, length=2.0)),
+    "fitup-arc": lambda: _fitup(ArcSeam([0.5, 0.0, 0.0], 1.0, 0.25, SPEED, turn="left")),  # endless
+}
+DEVIATED_PATH = 60  # points along a torch's path (each followed one by one too: slow)
+
+
+@pytest.mark.parametrize("name", sorted(DEVIATED))
+def test_closest_all_on_a_deviated_seam_is_closest_followed_point_by_point(name: str) -> None:
+    # the same roots of (c(s) - p) . t(s) as the one-by-one search: agreement to 1e-10 m
+    # promised (the round-off of the arc-length table's inversion), 1e-12 m seen
+    seam = DEVIATED[name]()
+    rng = np.random.default_rng(5)
+    s = np.linspace(0.0, seam.length, DEVIATED_PATH)
+    path = seam.point_at(s) + rng.normal(0.0, 0.003, (s.size, 3))
+    ends = seam._geometry(np.array([0.0, seam.length]))
+    before, after = ends.position + np.array([[-0.02], [0.02]]) * ends.tangent  # 2 cm past each end
+    points = np.vstack([before, path, after])
+    found = seam.closest_all(points, 0.01)
+    assert found is not None
+    assert found.s[0] == 0.0 and found.s[-1] == seam.length
+    # the one-by-one search leaves the curvature vector where its last (< 1e-9 m) step
+    # started, this one where its last (< 1e-12 m) step did: off by the step x |dt'/ds|
+    exact = seam._geometry(found.s)
+    rate2 = np.linalg.norm(exact.tangent_rate2, axis=1)
+    assert np.all(np.linalg.norm(found.tangent_rate - exact.tangent_rate, axis=1) <= 1e-12 * (1.0 + rate2))
+    last = 0.01
+    for k, point in enumerate(points):
+        here = seam.closest(point, last)
+        last = here.s
+        assert abs(found.s[k] - here.s) <= 1e-12, (k, found.s[k], here.s)
+        np.testing.assert_allclose(found.position[k], here.position, rtol=0.0, atol=1e-12)
+        np.testing.assert_allclose(found.tangent[k], here.tangent, rtol=0.0, atol=1e-12)
+        off = np.linalg.norm(found.tangent_rate[k] - np.array(here.tangent_rate))
+        assert off <= 1e-9 * rate2[k] + 1e-12
+    inside = (found.s > 0.0) & (found.s < seam.length)  # there the offset is normal to the seam
+    normal = np.einsum("ij,ij->i", found.position - points, found.tangent)
+    assert inside.sum() >= DEVIATED_PATH - 2 and np.abs(normal[inside]).max() < 1e-12
+
+
+def test_closest_all_on_a_deviated_seam_declines_as_its_drawing_does(monkeypatch: pytest.MonkeyPatch) -> None:
+    drawing = corner_seam([0.0, 0.0, 0.1], 0.2, [0.5, 0.4], 0.02, SPEED)  # no closed form
+    seam = DeviatedSeam(drawing, horizontal=parse_seam_deviation("sine:amplitude=0.003,period=0.3").profile)
+    assert seam.closest_all(seam.point_at(np.array([0.1, 0.2])), 0.1) is None
+    arc = _deviated_arc()
+    centre = list(arc.nominal.centre)  # right above the drawing's centre: the drawing declines
+    assert arc.closest_all([centre], 0.0) is None
+    path = arc.point_at(np.array([0.2, 0.3])) + 0.002
+    assert arc.closest_all(path, 0.2) is not None
+    monkeypatch.setattr(deviation_closest, "MAX_STEPS", 1)  # one step from the drawing's: not converged
+    assert arc.closest_all(path, 0.2) is None
+    with pytest.raises(ParameterError, match="^points="):
+        arc.closest_all([[0.0, math.inf, 0.0]])
+    assert arc.closest_all(np.empty((0, 3))).s.size == 0

@@ -11,8 +11,8 @@ from closest_reference import slow_weld_stage
 
 from wmm.control import LyapunovController
 from wmm.exceptions import SimulationError
-from wmm.paths import StraightSeam
-from wmm.sim import Kernel, preset
+from wmm.paths import DeviatedSeam, StraightSeam
+from wmm.sim import Kernel, preset, with_seam_deviation
 from wmm.sim.stages import IdealActuation, TerrainStage, weld_stage
 from wmm.weld import WELD_COLUMNS
 
@@ -89,4 +89,24 @@ def test_a_stopped_run_has_every_weld_row_measured_and_complete_changes_nothing(
         assert not np.isnan(partial[0][column]).any(), column
         np.testing.assert_allclose(
             partial[0][column], partial[1][column], rtol=1e-12, atol=1e-12, err_msg=column
+        )
+
+
+def test_a_deviated_runs_weld_columns_are_the_slow_stages_from_the_seams_closest_all(robot) -> None:  # noqa: ANN001
+    scenario = with_seam_deviation(
+        preset("straight", robot=robot, duration=DURATION), "sine:amplitude=0.005,period=1.0"
+    )
+    assert isinstance(scenario.seam, DeviatedSeam)
+    fast = _run(robot, scenario, weld_stage(scenario))
+    arc_on = fast.columns["t"] >= fast.summary["weld"]["arc_on"]["time"]
+    tips = np.stack([fast.columns[f"torch_{axis}"][arc_on] for axis in "xyz"], axis=1)
+    assert (
+        scenario.seam.closest_all(tips, float(fast.columns["seam_s"][arc_on][0])) is not None
+    )  # the fast path
+    reference = weld_stage(scenario)
+    slow_stage = slow_weld_stage(reference.procedure, planned_duration=reference.planned_duration)
+    slow = _run(robot, scenario, slow_stage)
+    for column in WELD_COLUMNS:  # the curvature vectors differ by 1e-9 m x |dt'/ds|: 1e-10 (relative)
+        np.testing.assert_allclose(
+            fast.columns[column], slow.columns[column], rtol=1e-10, atol=1e-12, err_msg=column
         )

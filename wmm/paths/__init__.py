@@ -9,8 +9,8 @@ it was drawn: :class:`DeviatedSeam` (a drawing displaced across and up by deviat
 profiles, :func:`parse_seam_deviation`, :func:`fitup_profile`), with the :class:`Gap`
 and :class:`TackWeld` a sensor sees on it. :meth:`Seam.closest` follows the point of a
 seam closest to a moving point (a torch tip), sample after sample (:class:`SeamPoint`);
-:meth:`Seam.closest_all` a whole path at once where the seam has a closed form
-(:class:`SeamPoints`).
+:meth:`Seam.closest_all` a whole path at once where the seam (or a deviated seam's
+drawing) has a closed form (:class:`SeamPoints`).
 """
 
 from wmm.paths.arc import ArcSeam

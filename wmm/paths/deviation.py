@@ -36,6 +36,8 @@ import numpy as np
 import numpy.typing as npt
 
 from wmm.exceptions import ParameterError, check_positive
+from wmm.paths.closest import SeamPoints
+from wmm.paths.deviation_closest import deviated_closest_all
 from wmm.paths.features import Gap, TackWeld, check_features
 from wmm.paths.frames import (
     Vec,
@@ -220,6 +222,15 @@ class DeviatedSeam(Seam):
 
     def _project_guesses(self) -> FloatArray:
         return np.linspace(0.0, self.length, max(513, int(self.length / 0.01) + 1))
+
+    def closest_all(self, points: npt.ArrayLike, guess: float = 0.0) -> SeamPoints | None:
+        """:meth:`~wmm.paths.Seam.closest` of points (n, 3) [m] at once, from the drawing's closest points.
+
+        Newton steps on all points together from the drawing's closed form
+        (:func:`~wmm.paths.deviation_closest.deviated_closest_all`); None where the
+        drawing has none or a point's steps do not converge.
+        """
+        return deviated_closest_all(self, points, guess)
 
 
 Derivatives = tuple[Any, Any, Any, Any]
