@@ -16,3 +16,13 @@ def finite_number(option: str, text: str, unit: str) -> float:
     if not math.isfinite(value):
         raise ParameterError(option, text, f"a finite number [{unit}]")
     return value
+
+
+def worker_count(option: str, text: str | None) -> int | None:
+    """``text`` as a number of worker processes (None: the engine's default), or a :class:`ParameterError`."""
+    if text is None:
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        raise ParameterError(option, text, "an integer >= 1") from None

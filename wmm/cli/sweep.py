@@ -10,6 +10,7 @@ import numpy as np
 
 from wmm._folder import OutputFolder
 from wmm.cli._numbers import finite_number as _number
+from wmm.cli._numbers import worker_count
 from wmm.cli.budget import add_budget_arguments, batch_memory, budget_from_args
 from wmm.exceptions import ParameterError
 
@@ -145,12 +146,7 @@ def _grid_options(
     fixed: dict[str, object] = {"seam": args.seam, "duration": _number("--duration", args.duration, "s")}
     if args.direction is not None:
         fixed["position_direction"] = _number("--direction", args.direction, "rad")
-    workers = None
-    if args.workers is not None:
-        try:
-            workers = int(args.workers)
-        except ValueError:
-            raise ParameterError("--workers", args.workers, "an integer >= 1") from None
+    workers = worker_count("--workers", args.workers)
     options: dict[str, object] = {
         "engine": args.engine,
         "workers": workers,

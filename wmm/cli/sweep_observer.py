@@ -13,6 +13,7 @@ from pathlib import Path
 
 from wmm._folder import OutputFolder
 from wmm.cli._numbers import finite_number as _number
+from wmm.cli._numbers import worker_count
 from wmm.cli.budget import add_budget_arguments, budget_from_args
 from wmm.exceptions import ParameterError
 
@@ -148,12 +149,7 @@ def _run(args: argparse.Namespace, floor_sweep, drift_sweep):  # noqa: ANN001, A
     from wmm.sweep.observer_study import DRIFT_METRICS, FLOOR_METRICS, JUDGEMENT, drift_run, floor_run, judge
     from wmm.sweep.runner import run_sweep
 
-    workers = None
-    if args.workers is not None:
-        try:
-            workers = int(args.workers)
-        except ValueError:
-            raise ParameterError("--workers", args.workers, "an integer >= 1") from None
+    workers = worker_count("--workers", args.workers)
     options = {"engine": args.engine, "workers": workers, "scheduler": args.scheduler,
                "progress": False if args.no_progress or args.quiet else None}  # fmt: skip
     target = Path(args.out) if args.out else DEFAULT_OUT

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from wmm._atomic import ensure_folder
 from wmm.cli._numbers import finite_number as _number
+from wmm.cli._numbers import worker_count
 from wmm.exceptions import ParameterError
 
 #: Where the table goes without ``--out``; its file stem.
@@ -63,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         fixed[name] = value if item.choices else _number("--fix", value, item.unit)
     sweep = Sweep.grid(axes, fixed=fixed)  # type: ignore[arg-type]
     out = ensure_folder(Path(args.out) if args.out else DEFAULT_OUT)  # before the runs
-    workers = None if args.workers is None else int(args.workers)
+    workers = worker_count("--workers", args.workers)
     table = run_sweep(sweep, engine=args.engine, workers=workers, scheduler=args.scheduler,
                       progress=False if args.no_progress else None)  # fmt: skip
     names = list(axes)
