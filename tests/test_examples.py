@@ -23,6 +23,7 @@ OTHERS = {
     "straight_seam_sensing_study": ["seam_study.csv", "seam_study.png"],
     "straight_weld_weave": ["weld.png", "summary.json"],
     "terrain_observer_floors": ["floors.csv"],
+    "terrain_observer_consistency": ["consistency.csv"],
 }
 
 
