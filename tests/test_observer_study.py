@@ -188,3 +188,21 @@ def test_bad_options_are_one_line_exit_2(args, tmp_path, capsys):
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("wmm sweep: error: "), lines
     assert not (tmp_path / "out").exists()
+
+
+def test_the_summary_names_the_largest_distance_excess_and_counts_the_bound():
+    from wmm.sweep.floors import TERRAIN_NAMES
+    from wmm.sweep.observer_summary import describe_floors
+
+    floor = full_values({"terrain": "sine", "terrain_amplitude": 0.005, "terrain_period": 0.5})
+    rows = []
+    for speed, true_distance, estimated_distance in ((0.1, 1e-3, 1.2e-3), (0.2, 1e-3, 1.35e-3)):
+        for compensation, distance in (("true", true_distance), ("estimated", estimated_distance)):
+            metrics = [2e-4, 2e-4, 1e-4, 1e-4, distance, distance, None, None, None, None, None]
+            terrain = tuple(floor[name] for name in TERRAIN_NAMES)
+            rows.append(("lever", *terrain, speed, compensation, "none", *metrics, None))
+    parameters = ("controller", *TERRAIN_NAMES, "speed", "compensation", "height_sensor")
+    table = judge(SweepTable(parameters, FLOOR_METRICS + JUDGEMENT, tuple(rows)))
+    line = describe_floors(table).splitlines()[-2]
+    assert "at most 0.350 mm" in line and "0.2 m/s" in line  # 1.35 - 1.0 mm, the worse of the two
+    assert line.endswith("within 0.3 mm: 1 of 2 runs")

@@ -16,6 +16,8 @@ from wmm.sweep.floors import TERRAIN_NAMES, floor_label
 from wmm.sweep.table import SweepTable
 
 MM = 1e3
+#: The issue's bound on the torch's peak distance to the seam, estimated over true [m].
+DISTANCE_TARGET = 3e-4
 
 
 def _rows(table: SweepTable) -> list[dict[str, object]]:
@@ -78,7 +80,7 @@ def describe_floors(table: SweepTable) -> str:
             f"| {cells('off', 'none', 'peak_e3_after_2s')} |"
         )
     lines += ["", _count(rows, "none", "estimated (default sensors)"),
-              _count(rows, "through-arc", "estimated with through-arc sensing")]  # fmt: skip
+              _count(rows, "through-arc", "estimated with through-arc sensing"), _distance(rows)]  # fmt: skip
     stopped = sum(r["error"] is not None for r in rows)
     lines.append(f"runs stopped: {stopped} of {len(rows)}")
     return "\n".join(lines)
@@ -91,6 +93,22 @@ def _count(rows: list[dict[str, object]], sensor: str, what: str) -> str:
     missing = len(judged) - known.size
     extra = f" ({missing} without a finished true run to compare with)" if missing else ""
     return f"target met, {what}: {int(known.sum())} of {known.size} runs{extra}"
+
+
+def _distance(rows: list[dict[str, object]]) -> str:
+    """The peak distance to the seam after 2 s, estimated (default sensors) less true: largest, count."""
+    excess = [(float(r["distance_excess"]), r) for r in rows  # type: ignore[arg-type]
+              if r["compensation"] == "estimated" and r["height_sensor"] == "none"
+              and r["distance_excess"] is not None]  # fmt: skip
+    if not excess:
+        return "distance to the seam, estimated over true: no matched runs"
+    worst, row = max(excess, key=lambda pair: pair[0])
+    within = sum(value <= DISTANCE_TARGET for value, _ in excess)
+    where = f"{row['controller']}, {floor_label(row)}, {float(row['speed']):g} m/s"  # type: ignore[arg-type]
+    return (
+        f"peak distance to the seam after 2 s, estimated (default sensors) less true: at most "
+        f"{_mm(worst)} mm ({where}); within {DISTANCE_TARGET * MM:g} mm: {within} of {len(excess)} runs"
+    )
 
 
 def describe_drift(table: SweepTable) -> str:
