@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import math
 import sys
 from pathlib import Path
@@ -46,11 +45,9 @@ def main(out_dir: str | Path | None = None, duration: float = DURATION, seeds: i
         print(f"{name:18s} {seeds:5d} {nees.size:8d} {inside * 100:16.1f}% {np.mean(nees):10.2f}")
     print("target: at least 90 % of the samples inside the band (chi-square(2) has mean 2)")
     folder.mkdir(parents=True, exist_ok=True)
-    path = folder / "consistency.csv"
-    with open(path, "w", newline="") as stream:
-        writer = csv.DictWriter(stream, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    path = folder / "consistency.csv"  # (no field holds a comma)
+    lines = [",".join(rows[0]), *(",".join(str(value) for value in row.values()) for row in rows)]
+    path.write_text("\n".join(lines) + "\n")
     print(f"wrote {path}")
     return folder
 
