@@ -558,6 +558,17 @@ class ReferenceSeamTracker:
         return reference_at(tangent, rate, rate2, position=p, heading=heading, speed=speed,
                             time=time, arc_length=speed * time)  # fmt: skip
 
+    def reference_parts(self, time: float) -> tuple:
+        """The reference's fields, its vectors as triples: the live stage's interface to a tracker.
+
+        Added when the live stage took to placing the believed reference in floats; an
+        adapter around :meth:`reference`, the old algorithm untouched.
+        """
+        r = self.reference(time)
+        return (r.time, r.arc_length, tuple(r.position.tolist()), tuple(r.velocity.tolist()),
+                tuple(r.acceleration.tolist()), r.heading, r.speed, r.turn_rate, r.turn_acceleration,
+                r.vertical_rate)  # fmt: skip
+
     @property
     def arc_length(self) -> float:
         """The drawing's arc length [m] of the latest believed reference."""

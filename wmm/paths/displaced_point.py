@@ -10,6 +10,11 @@ operations in the same order, so the results are the same to the last bit but fo
 square root's and atan2's.
 
 The deviations are a quadratic in u (the tracker's fit), so a''' = b''' = 0.
+
+:func:`displaced_parts` gives the reference's fields as plain floats
+(:data:`ReferenceParts`), for a caller that moves the reference before the controller
+sees it (the laser's believed seam, placed by the odometry's offset) without making
+arrays twice; :func:`reference_from_parts` makes the :class:`~wmm.paths.SeamReference`.
 """
 
 from __future__ import annotations
@@ -23,6 +28,26 @@ from wmm.paths.reference import SeamReference
 
 #: Offsets in a flat drawing frame (36 floats: P, T, T', T'', N, N', N'', N''', U, U', U'', U''').
 FRAME_SIZE = 36
+_Triple = tuple[float, float, float]
+#: A scalar :class:`~wmm.paths.SeamReference`'s fields in its order, as floats (its vectors as triples).
+ReferenceParts = tuple[float, float, _Triple, _Triple, _Triple, float, float, float, float, float]
+
+
+def reference_from_parts(parts: ReferenceParts) -> SeamReference:
+    """The :class:`~wmm.paths.SeamReference` of ``parts`` (its vectors as (3,) arrays)."""
+    time, arc_length, position, velocity, acceleration, heading, speed, turn, turn_rate, rise = parts
+    return SeamReference(
+        time=time,
+        arc_length=arc_length,
+        position=np.array(position),
+        velocity=np.array(velocity),
+        acceleration=np.array(acceleration),
+        heading=heading,
+        speed=speed,
+        turn_rate=turn,
+        turn_acceleration=turn_rate,
+        vertical_rate=rise,
+    )
 
 
 def displaced_reference(
@@ -52,6 +77,26 @@ def displaced_reference(
 
     Returns:
         The reference (float fields, (3,) vectors) and q = |dp/du| [-].
+    """
+    parts, q = displaced_parts(frame, drawn_heading, horizontal, vertical, speed=speed, time=time,
+                               arc_length=arc_length, straight=straight)  # fmt: skip
+    return reference_from_parts(parts), q
+
+
+def displaced_parts(
+    frame: Sequence[float],
+    drawn_heading: float,
+    horizontal: tuple[float, float, float],
+    vertical: tuple[float, float, float],
+    *,
+    speed: float,
+    time: float,
+    arc_length: float,
+    straight: bool = False,
+) -> tuple[ReferenceParts, float]:
+    """:func:`displaced_reference` as the reference's fields in plain floats (:data:`ReferenceParts`), and q.
+
+    The arguments are :func:`displaced_reference`'s.
     """
     (px, py, pz, tx, ty, tz, t1x, t1y, t1z, t2x, t2y, t2z,
      nx, ny, nz, n1x, n1y, n1z, n2x, n2y, n2z, n3x, n3y, n3z,
@@ -99,16 +144,6 @@ def displaced_reference(
     heading_rate, heading_rate2 = cross_z / h2, cross_rate / h2 - cross_z * h2_rate / (h2 * h2)
     v = speed
     vv = v * v
-    reference = SeamReference(
-        time=time,
-        arc_length=arc_length,
-        position=np.array(p),
-        velocity=np.array((v * gx, v * gy, v * gz)),
-        acceleration=np.array((vv * rx, vv * ry, vv * rz)),
-        heading=heading,
-        speed=v * math.hypot(gx, gy),
-        turn_rate=v * heading_rate,
-        turn_acceleration=vv * heading_rate2,
-        vertical_rate=v * gz,
-    )
-    return reference, q
+    parts = (time, arc_length, p, (v * gx, v * gy, v * gz), (vv * rx, vv * ry, vv * rz), heading,
+             v * math.hypot(gx, gy), v * heading_rate, vv * heading_rate2, v * gz)  # fmt: skip
+    return parts, q

@@ -50,8 +50,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from wmm.exceptions import SeamLost, check_positive
-from wmm.paths.displaced_point import displaced_reference
-from wmm.paths.frames import dot
+from wmm.paths.displaced_point import ReferenceParts, displaced_parts, reference_from_parts
 from wmm.paths.reference import SeamReference
 from wmm.paths.sampled import SampledSeam
 from wmm.paths.seam import FloatArray, Seam
@@ -114,12 +113,11 @@ class SeamTracker:
 
     def reset(self) -> None:
         """Forget every reading; restart the believed reference at the drawing's start."""
-        self._u = np.empty(1024)
-        self._values = np.empty((1024, 2))
+        # the buffer, as plain floats (the per-period fits and gate run over a few of them)
+        self._us: list[float] = []  # drawing arc lengths u_i [m], increasing
+        self._a: list[float] = []  # deviations across a_i [m]
+        self._b: list[float] = []  # and along U, b_i [m]
         self._n = 0
-        self._us: list[float] = []  # the buffer again, as floats for the per-period fit
-        self._a: list[float] = []
-        self._b: list[float] = []
         self._window = WindowFit(self.window)
         self._guess = 0
         self._time: float | None = None
@@ -138,42 +136,38 @@ class SeamTracker:
     @property
     def points(self) -> tuple[FloatArray, FloatArray]:
         """The buffer: drawing arc lengths u_i (n,) [m] and deviations (a_i, b_i) (n, 2) [m]."""
-        return self._u[: self._n].copy(), self._values[: self._n].copy()
+        values = np.array([self._a, self._b], dtype=float).T.reshape(-1, 2)
+        return np.array(self._us, dtype=float), values
 
     def add(self, reading: LaserReading) -> None:
         """Take one reading; its ``pose`` must be the :class:`ScanPose` at its exposure."""
         pose = reading.pose
         if not isinstance(pose, ScanPose):
             raise TypeError("a reading for the tracker carries a ScanPose")
-        c, s = math.cos(pose.heading), math.sin(pose.heading)
         x, y, z = pose.centre
-        if reading.seen:
-            point = (x - s * reading.lateral, y + c * reading.lateral, z + reading.vertical)
-        else:
-            point = (x, y, z)
-        u, self._guess = self._table.crossing(point, None, self._guess)
+        table = self._table
         if not reading.seen:
+            u, self._guess = table.crossing(pose.centre, None, self._guess)
             if self._n:
                 self.blind = max(self.blind, u - self.last_seen)
             return
-        base, normal, up = self._table.interpolate(u, self._guess)
-        offset = (point[0] - base[0], point[1] - base[1], point[2] - base[2])
-        if self._n and u <= self._u[self._n - 1]:
+        heading, lateral = pose.heading, reading.lateral
+        c, s = math.cos(heading), math.sin(heading)
+        x, y, z = x - s * lateral, y + c * lateral, z + reading.vertical
+        u, guess = table.crossing((x, y, z), None, self._guess)
+        self._guess = guess
+        if self._n and u <= self._us[-1]:
             return  # a point behind the buffer's front: the scanner went back; keep the first
-        vertical = dot(offset, up)
+        base, normal, up = table.interpolate(u, guess)
+        ox, oy, oz = x - base[0], y - base[1], z - base[2]
+        vertical = ox * up[0] + oy * up[1] + oz * up[2]
         if self._outlier(u, vertical):
             self.rejected += 1
             return
-        if self._n == self._u.size:
-            self._u = np.concatenate([self._u, np.empty(self._u.size)])
-            self._values = np.vstack([self._values, np.empty_like(self._values)])
-        a, b = dot(offset, normal), vertical
-        self._u[self._n] = u
-        self._values[self._n] = (a, b)
-        self._n += 1
         self._us.append(u)
-        self._a.append(a)
-        self._b.append(b)
+        self._a.append(ox * normal[0] + oy * normal[1] + oz * normal[2])
+        self._b.append(vertical)
+        self._n += 1
         self.last_seen, self.blind = u, 0.0
 
     def _outlier(self, u: float, vertical: float) -> bool:
@@ -181,21 +175,19 @@ class SeamTracker:
         n = self._n
         if self.gate is None or n < 2:
             return False
-        us = self._u
+        us = self._us
+        last = us[n - 1]
         start = u if self._run is None else self._run
-        if start - us[n - 1] > self.window or u - start > self.gate_span:
+        if start - last > self.window or u - start > self.gate_span:
             if self._run is not None:  # a long run: a step of the seam, not a bead; start afresh
                 self._anchor = u
             self._run = None
             return False
-        lo = max(
-            n - _GATE_POINTS, int(np.searchsorted(us[:n], max(us[n - 1] - 2.0 * self.window, self._anchor)))
-        )
+        lo = bisect_left(us, max(last - 2.0 * self.window, self._anchor), max(n - _GATE_POINTS, 0), n)
         if n - lo < 2:
             self._run = None
             return False
-        _, predicted = _fit(us[lo:n] - u, self._values[lo:n], 1)
-        if abs(vertical - float(predicted[0])) <= self.gate:
+        if abs(vertical - _line_value(us, self._b, lo, n, u)) <= self.gate:
             self._run = None
             return False
         self._run = start
@@ -232,7 +224,7 @@ class SeamTracker:
             fitted = self._window.fit(us, self._a, self._b, i0, i1, u)
             if fitted is not None:
                 return (*fitted, False)
-            return (*_triples(_fit(self._u[i0:i1] - u, self._values[i0:i1], 2)), False)
+            return (*_fit(us, self._a, self._b, i0, i1, u, 2), False)
         degree = 1
         if 0 <= last < n - 1:  # a stretch without readings: a quadratic across it (a line if 2 points beyond)
             lo, hi = bisect_left(us, us[last] - w), bisect_right(us, us[last + 1] + w)
@@ -241,11 +233,11 @@ class SeamTracker:
             lo, hi = bisect_left(us, us[last] - 2.0 * w), n
         else:  # before the first reading
             lo, hi = 0, bisect_right(us, us[0] + 2.0 * w)
-        return (*_triples(_fit(self._u[lo:hi] - u, self._values[lo:hi], degree)), True)
+        return (*_fit(us, self._a, self._b, lo, hi, u, degree), True)
 
     def predicted_std(self, u: float, noise: float) -> float:
         """Predicted standard deviation [m] of the seen estimate at u for reading noise ``noise`` [m rms]."""
-        us, n, w = self._u[: self._n], self._n, self.window
+        us, n, w = np.array(self._us, dtype=float), self._n, self.window
         i0, i1 = int(np.searchsorted(us, u - w)), int(np.searchsorted(us, u + w, side="right"))
         d = us[i0:i1] - u
         if n == 0 or d.size < 3:
@@ -255,6 +247,10 @@ class SeamTracker:
 
     def reference(self, time: float) -> SeamReference:
         """The believed seam's reference at ``time`` [s] (calls in increasing time)."""
+        return reference_from_parts(self.reference_parts(time))
+
+    def reference_parts(self, time: float) -> ReferenceParts:
+        """:meth:`reference` as its fields in plain floats (:data:`~wmm.paths.displaced_point.ReferenceParts`)."""
         speed = self.drawing.speed
         if self._time is not None:
             self._at += speed * (time - self._time) / self._ratio
@@ -264,9 +260,9 @@ class SeamTracker:
         a, b, self.coasting = self.estimate(u)
         self.deviation = (a[0], b[0])
         frame, drawn = table.flat_frame_at(u, table.index_near(u))
-        timing = {"speed": speed, "time": time, "arc_length": speed * time}
-        reference, self._ratio = displaced_reference(frame, drawn, a, b, straight=table.straight, **timing)
-        return reference
+        parts, self._ratio = displaced_parts(frame, drawn, a, b, speed=speed, time=time, arc_length=speed * time,
+                                             straight=table.straight)  # fmt: skip
+        return parts
 
     @property
     def arc_length(self) -> float:
@@ -274,56 +270,68 @@ class SeamTracker:
         return self._at
 
 
-def _triples(fitted: tuple[FloatArray, FloatArray]) -> tuple[Deviation, Deviation]:
-    """The (value, first, second derivative) floats of both columns of a :func:`_fit`."""
-    a, b = fitted
-    return (float(a[0]), float(a[1]), float(a[2])), (float(b[0]), float(b[1]), float(b[2]))
-
-
-def _fit(d: FloatArray, values: FloatArray, degree: int) -> tuple[FloatArray, FloatArray]:
-    """Least-squares polynomial of ``degree`` (1 or 2) in d of both columns of ``values``.
+def _fit(
+    us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float, degree: int
+) -> tuple[Deviation, Deviation]:
+    """Least-squares polynomial of ``degree`` (1 or 2) in d = u_i - u of the points [lo, hi) of both columns.
 
     Solved from the normal equations in d scaled to [-1, 1] (plain floats: the fit runs
     every control period on a few tens of points).
 
     Returns:
-        (a, a', a'', 0) and (b, b', b'', 0) at d = 0. With one point, the constant.
+        (a, a', a'') and (b, b', b'') at d = 0. With one point, the constant; with none, zeros.
     """
-    out = np.zeros((4, 2))
-    n = d.size
+    n = hi - lo
     degree = min(degree, n - 1)
     if degree < 0:
-        return out[:, 0], out[:, 1]
-    scale = max(abs(float(d[0])), abs(float(d[-1])), 1e-12)
-    xs = (d / scale).tolist()
-    pairs = values.tolist()
+        return (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)
+    scale = max(abs(us[lo] - u), abs(us[hi - 1] - u), 1e-12)
     s1 = s2 = s3 = s4 = 0.0
     ta = [0.0, 0.0, 0.0]
     tb = [0.0, 0.0, 0.0]
-    for x, (a, b) in zip(xs, pairs, strict=True):
+    for i in range(lo, hi):
+        x, p, q = (us[i] - u) / scale, a[i], b[i]
         x2 = x * x
         s1, s2, s3, s4 = s1 + x, s2 + x2, s3 + x2 * x, s4 + x2 * x2
-        ta[0], ta[1], ta[2] = ta[0] + a, ta[1] + a * x, ta[2] + a * x2
-        tb[0], tb[1], tb[2] = tb[0] + b, tb[1] + b * x, tb[2] + b * x2
+        ta[0], ta[1], ta[2] = ta[0] + p, ta[1] + p * x, ta[2] + p * x2
+        tb[0], tb[1], tb[2] = tb[0] + q, tb[1] + q * x, tb[2] + q * x2
     s0 = float(n)
     if degree == 0:
         coefficients = [(ta[0] / s0, 0.0, 0.0), (tb[0] / s0, 0.0, 0.0)]
     elif degree == 1:
         det = s0 * s2 - s1 * s1
         if det <= 1e-12 * s0 * s2:
-            return _fit(d, values, 0)
+            return _fit(us, a, b, lo, hi, u, 0)
         coefficients = [((s2 * t[0] - s1 * t[1]) / det, (s0 * t[1] - s1 * t[0]) / det, 0.0) for t in (ta, tb)]
     else:  # the symmetric normal matrix [[s0, s1, s2], [s1, s2, s3], [s2, s3, s4]], by cofactors
         c00, c01, c02 = s2 * s4 - s3 * s3, s2 * s3 - s1 * s4, s1 * s3 - s2 * s2
         c11, c12, c22 = s0 * s4 - s2 * s2, s1 * s2 - s0 * s3, s0 * s2 - s1 * s1
         det = s0 * c00 + s1 * c01 + s2 * c02
         if abs(det) <= 1e-12 * s0 * s2 * s4:
-            return _fit(d, values, 1)
+            return _fit(us, a, b, lo, hi, u, 1)
         coefficients = [
             ((c00 * t[0] + c01 * t[1] + c02 * t[2]) / det, (c01 * t[0] + c11 * t[1] + c12 * t[2]) / det,
              (c02 * t[0] + c12 * t[1] + c22 * t[2]) / det)
             for t in (ta, tb)
         ]  # fmt: skip
-    for j, (c0, c1, c2) in enumerate(coefficients):
-        out[0, j], out[1, j], out[2, j] = c0, c1 / scale, 2.0 * c2 / (scale * scale)
-    return out[:, 0], out[:, 1]
+    (a0, a1, a2), (b0, b1, b2) = coefficients
+    scale2 = scale * scale
+    return (a0, a1 / scale, 2.0 * a2 / scale2), (b0, b1 / scale, 2.0 * b2 / scale2)
+
+
+def _line_value(us: list[float], values: list[float], lo: int, hi: int, u: float) -> float:
+    """The value at u of the least-squares line through the points [lo, hi) (hi - lo >= 2) of one column.
+
+    :func:`_fit` of degree 1 for one column at d = 0, with the same operations (the
+    gate's line, every reading: a fifth of the fit's work).
+    """
+    scale = max(abs(us[lo] - u), abs(us[hi - 1] - u), 1e-12)
+    s1 = s2 = t0 = t1 = 0.0
+    for i in range(lo, hi):
+        x, q = (us[i] - u) / scale, values[i]
+        s1, s2, t0, t1 = s1 + x, s2 + x * x, t0 + q, t1 + q * x
+    s0 = float(hi - lo)
+    det = s0 * s2 - s1 * s1
+    if det <= 1e-12 * s0 * s2:
+        return t0 / s0
+    return (s2 * t0 - s1 * t1) / det

@@ -33,7 +33,6 @@ from __future__ import annotations
 import copy
 import math
 from collections.abc import Mapping
-from dataclasses import replace
 
 import numpy as np
 
@@ -41,6 +40,7 @@ from wmm import law
 from wmm.exceptions import ParameterError
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import parse_seam_deviation
+from wmm.paths.displaced_point import ReferenceParts, reference_from_parts
 from wmm.paths.frames import dot
 from wmm.paths.reference import SeamReference
 from wmm.paths.sampled import SampledSeam
@@ -347,7 +347,8 @@ class LaserStage(SeamStage):
         if tracker.lost:
             self.lost_at = tracker.last_seen
             tracker.check()
-        self._reference = rebase(tracker.reference(truth.time), believed, (x_c, y_c, phi))
+        parts = rebase_parts(tracker.reference_parts(truth.time), believed, (x_c, y_c, phi))
+        self._reference = reference_from_parts(parts)
         self.coasting = tracker.coasting
 
     def hold(self, belief: Belief) -> None:
@@ -384,25 +385,32 @@ def rebase(
 
     The planar motion taking the ``believed`` platform pose (x, y, phi) onto the ``true``
     one: the reference keeps its place relative to the platform. The same reference when
-    the two poses are equal.
+    the two poses are equal. :func:`rebase_parts` on its fields.
     """
     if believed == true:
         return reference
-    turn = true[2] - believed[2]
-    c, s = math.cos(turn), math.sin(turn)
-    px, py, pz = reference.position.tolist()
+    x, y, z = reference.position.tolist()
+    vx, vy, vz = reference.velocity.tolist()
+    ax, ay, az = reference.acceleration.tolist()
+    parts = (reference.time, reference.arc_length, (x, y, z), (vx, vy, vz), (ax, ay, az),
+             float(reference.heading), reference.speed, reference.turn_rate, reference.turn_acceleration,
+             reference.vertical_rate)  # fmt: skip
+    return reference_from_parts(rebase_parts(parts, believed, true))  # type: ignore[arg-type]
+
+
+def rebase_parts(
+    parts: ReferenceParts, believed: tuple[float, float, float], true: tuple[float, float, float]
+) -> ReferenceParts:
+    """:func:`rebase` of a reference's fields in plain floats (:data:`~wmm.paths.displaced_point.ReferenceParts`)."""
+    if believed == true:
+        return parts
+    time, arc_length, (px, py, pz), (vx, vy, vz), (ax, ay, az), heading, speed, turn, turn_rate, rise = parts
+    turn_angle = true[2] - believed[2]
+    c, s = math.cos(turn_angle), math.sin(turn_angle)
     px, py = px - believed[0], py - believed[1]
-    position = np.array([true[0] + c * px - s * py, true[1] + s * px + c * py, pz])
-
-    def rotated(v: np.ndarray) -> np.ndarray:
-        x, y, z = v.tolist()
-        return np.array([c * x - s * y, s * x + c * y, z])
-
-    velocity, acceleration = rotated(reference.velocity), rotated(reference.acceleration)
-    heading = float(reference.heading) + turn
-    return replace(
-        reference, position=position, velocity=velocity, acceleration=acceleration, heading=heading
-    )
+    position = (true[0] + c * px - s * py, true[1] + s * px + c * py, pz)
+    velocity, acceleration = (c * vx - s * vy, s * vx + c * vy, vz), (c * ax - s * ay, s * ax + c * ay, az)
+    return time, arc_length, position, velocity, acceleration, heading + turn_angle, speed, turn, turn_rate, rise
 
 
 def seam_stage(kind: str, drawing: Seam, *, scanner: LaserScanner | None = None,
