@@ -53,6 +53,7 @@ DEFAULT_SCALE_STD = 1e-3
 DEFAULT_TRACK_STD = 5e-3
 #: Variance of each wheel's travel per metre it rolls [m^2/m] (assumed: 1 mm rms over 1 m).
 DEFAULT_SLIP = 1e-6
+_BLOCK = 256  # slip draws taken at a time
 
 
 class WheelOdometry:
@@ -136,8 +137,14 @@ class WheelOdometry:
         self.scale, self.track = scale, track
         self._true = (float(pose[0]), float(pose[1]), float(pose[2]))
         self.pose = self._true
-        self._angles = [0.0, 0.0]  # the wheels' rotations since the start [rad]
-        self._counted = [0.0, 0.0]  # their travel as counted [m]
+        self._angles = (0.0, 0.0)  # the wheels' rotations since the start [rad]
+        self._counted = (0.0, 0.0)  # their travel as counted [m]
+        # read once a run (the settings take effect here): the per-period update's constants
+        self._exact = self.exact
+        counts = self.counts_per_revolution
+        self._count_step = None if counts is None else 2.0 * math.pi / counts  # [rad] a count
+        self._track = 2.0 * self.half_track * (1.0 + self.track)  # the effective track [m]
+        self._normals: list[float] = []  # the slip's next standard normal draws, last first
 
     def update(self, x: float, y: float, phi: float) -> tuple[float, float, float]:
         """Advance by the true motion since the last call to the true pose (x, y, phi); the believed pose.
@@ -154,7 +161,7 @@ class WheelOdometry:
         turn = law.wrap_angle(phi - phi0)
         phi = phi0 + turn
         self._true = (x, y, phi)
-        if self.exact:
+        if self._exact:
             self.pose = self._true
             return self.pose
         c, s = math.cos(phi0), math.sin(phi0)
@@ -163,27 +170,36 @@ class WheelOdometry:
         half = 0.5 * turn
         arc = chord * (half / math.sin(half) if abs(half) > 1e-9 else 1.0)  # the wheels roll the arc
         b, r = self.half_track, self.radius
-        counted = []
-        for k, travel in enumerate((arc - b * turn, arc + b * turn)):  # left, right
-            if self.slip > 0.0 and travel != 0.0:
-                travel += math.sqrt(self.slip * abs(travel)) * float(self._rng.standard_normal())
-            self._angles[k] += (1.0 + self.scale[k]) * travel / r
-            counted.append(self._count(self._angles[k]) * r)
+        turned = b * turn
+        left, right = arc - turned, arc + turned  # the wheels' travels [m]
+        if self.slip > 0.0:
+            if left != 0.0:
+                left += math.sqrt(self.slip * abs(left)) * self._normal()
+            if right != 0.0:
+                right += math.sqrt(self.slip * abs(right)) * self._normal()
+        angles = (
+            self._angles[0] + (1.0 + self.scale[0]) * left / r,
+            self._angles[1] + (1.0 + self.scale[1]) * right / r,
+        )
+        self._angles = angles
+        step = self._count_step
+        if step is None:
+            counted = (angles[0] * r, angles[1] * r)
+        else:  # whole counts
+            counted = (math.floor(angles[0] / step) * step * r, math.floor(angles[1] / step) * step * r)
         left, right = counted[0] - self._counted[0], counted[1] - self._counted[1]
         self._counted = counted
         xb, yb, phib = self.pose
-        ds, dphi = 0.5 * (left + right), (right - left) / (2.0 * b * (1.0 + self.track))
+        ds, dphi = 0.5 * (left + right), (right - left) / self._track
         mx, my, _ = law.unicycle_chord(ds, dphi, 1.0, math.cos(phib), math.sin(phib))
         self.pose = (xb + mx, yb + my, phib + dphi)
         return self.pose
 
-    def _count(self, angle: float) -> float:
-        """The wheel's rotation [rad] as its encoder counts it (whole counts)."""
-        counts = self.counts_per_revolution
-        if counts is None:
-            return angle
-        step = 2.0 * math.pi / counts
-        return math.floor(angle / step) * step
+    def _normal(self) -> float:
+        """The generator's next standard normal draw (drawn by blocks: the same sequence, faster)."""
+        if not self._normals:
+            self._normals = self._rng.standard_normal(_BLOCK).tolist()[::-1]
+        return self._normals.pop()
 
 
 def lead_error(

@@ -250,7 +250,7 @@ class SeamTracker:
         return reference_from_parts(self.reference_parts(time))
 
     def reference_parts(self, time: float) -> ReferenceParts:
-        """:meth:`reference` as its fields in plain floats (:data:`~wmm.paths.displaced_point.ReferenceParts`)."""
+        """:meth:`reference` as its fields in plain floats (a ``ReferenceParts``)."""
         speed = self.drawing.speed
         if self._time is not None:
             self._at += speed * (time - self._time) / self._ratio
@@ -260,8 +260,8 @@ class SeamTracker:
         a, b, self.coasting = self.estimate(u)
         self.deviation = (a[0], b[0])
         frame, drawn = table.flat_frame_at(u, table.index_near(u))
-        parts, self._ratio = displaced_parts(frame, drawn, a, b, speed=speed, time=time, arc_length=speed * time,
-                                             straight=table.straight)  # fmt: skip
+        timing = {"speed": speed, "time": time, "arc_length": speed * time}
+        parts, self._ratio = displaced_parts(frame, drawn, a, b, straight=table.straight, **timing)
         return parts
 
     @property

@@ -401,7 +401,7 @@ def rebase(
 def rebase_parts(
     parts: ReferenceParts, believed: tuple[float, float, float], true: tuple[float, float, float]
 ) -> ReferenceParts:
-    """:func:`rebase` of a reference's fields in plain floats (:data:`~wmm.paths.displaced_point.ReferenceParts`)."""
+    """:func:`rebase` of a reference's fields in plain floats (a ``ReferenceParts``)."""
     if believed == true:
         return parts
     time, arc_length, (px, py, pz), (vx, vy, vz), (ax, ay, az), heading, speed, turn, turn_rate, rise = parts
@@ -410,7 +410,8 @@ def rebase_parts(
     px, py = px - believed[0], py - believed[1]
     position = (true[0] + c * px - s * py, true[1] + s * px + c * py, pz)
     velocity, acceleration = (c * vx - s * vy, s * vx + c * vy, vz), (c * ax - s * ay, s * ax + c * ay, az)
-    return time, arc_length, position, velocity, acceleration, heading + turn_angle, speed, turn, turn_rate, rise
+    heading += turn_angle
+    return time, arc_length, position, velocity, acceleration, heading, speed, turn, turn_rate, rise
 
 
 def seam_stage(kind: str, drawing: Seam, *, scanner: LaserScanner | None = None,
