@@ -150,32 +150,52 @@ class SampledSeam:
         """
         xs, values = self._points, self._values  # extended in place by _extend
         cx, cy, cz = centre
-        # sample k is xs[3 k : 3 k + 3] and the plane's normal there ns[stride k : stride k + 3]
-        ns, stride = (self._tangents, 3) if direction is None else (list(direction), 0)
         j = min(max(int(guess), 0), len(values) - 2)
-        i, a = 3 * j, stride * j
-        f0 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
-        i, a = i + 3, a + stride
-        f1 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
-        for _ in range(100000):
-            if f0 > 0.0 and j > 0:  # the crossing is behind sample j
-                j -= 1
-                i, a = 3 * j, stride * j
-                f0, f1 = (
-                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
-                    f0,
-                )
-            elif f1 < 0.0:  # beyond sample j + 1
-                if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
-                    return float(values[-1]), len(values) - 2
-                j += 1
-                i, a = 3 * j + 3, stride * (j + 1)
-                f0, f1 = (
-                    f1,
-                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
-                )
-            else:
-                break
+        i = 3 * j  # sample k is xs[3 k : 3 k + 3]
+        # f(k), the signed distance of sample k from the plane, as (x_k - centre) . n_k with
+        # n_k the sample's tangent (a projection) or the plane's normal: the two loops alike
+        if direction is None:
+            ns = self._tangents
+            f0 = (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2]
+            i += 3
+            f1 = (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2]
+            for _ in range(100000):
+                if f0 > 0.0 and j > 0:  # the crossing is behind sample j
+                    j -= 1
+                    i = 3 * j
+                    f0, f1 = (
+                        (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2],
+                        f0,
+                    )
+                elif f1 < 0.0:  # beyond sample j + 1
+                    if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                        return float(values[-1]), len(values) - 2
+                    j += 1
+                    i = 3 * j + 3
+                    f0, f1 = (
+                        f1,
+                        (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2],
+                    )
+                else:
+                    break
+        else:
+            nx, ny, nz = direction
+            f0 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+            i += 3
+            f1 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+            for _ in range(100000):
+                if f0 > 0.0 and j > 0:
+                    j -= 1
+                    i = 3 * j
+                    f0, f1 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz, f0
+                elif f1 < 0.0:
+                    if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                        return float(values[-1]), len(values) - 2
+                    j += 1
+                    i = 3 * j + 3
+                    f0, f1 = f1, (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+                else:
+                    break
         if f0 > 0.0:  # before the start
             return float(values[0]), 0
         fraction = f0 / (f0 - f1) if f0 != f1 else 0.0

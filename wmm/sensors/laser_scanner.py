@@ -124,6 +124,11 @@ class LaserScanner:
         self._table: SampledSeam | None = None
         self._normals: list[float] = []  # the noise's next standard normal draws, last first
 
+    @property
+    def table(self) -> SampledSeam | None:
+        """The table of the seam the scanner looks at (sampled as the scan goes), None before a scan."""
+        return self._table
+
     def scan(
         self,
         time: float,

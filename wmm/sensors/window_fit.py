@@ -78,7 +78,11 @@ class WindowFit:
         return across, (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
 
     def _move(self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float) -> None:
-        """Bring the sums to the points [lo, hi): slide them, or take them afresh about u."""
+        """Bring the sums to the points [lo, hi): slide them, or take them afresh about u.
+
+        A point entering adds its terms x^k, a x^k, b x^k to the sums, one leaving
+        subtracts them (the same floats as adding their negatives).
+        """
         fresh = (
             hi <= self.lo or lo >= self.hi or abs(u - self._origin) > self.scale or self._updates >= REFRESH
         )
@@ -86,33 +90,28 @@ class WindowFit:
             self._origin, self._updates = u, 0
             self._sums = [0.0] * 10
             self.lo = self.hi = lo
-        sums, origin, inv = self._sums, self._origin, self._inv
-        while self.hi < hi:
-            _add(sums, (us[self.hi] - origin) * inv, a[self.hi], b[self.hi], 1.0)
-            self.hi += 1
-        while self.hi > hi:
-            self.hi -= 1
-            _add(sums, (us[self.hi] - origin) * inv, a[self.hi], b[self.hi], -1.0)
-        while self.lo < lo:
-            _add(sums, (us[self.lo] - origin) * inv, a[self.lo], b[self.lo], -1.0)
-            self.lo += 1
-        while self.lo > lo:
-            self.lo -= 1
-            _add(sums, (us[self.lo] - origin) * inv, a[self.lo], b[self.lo], 1.0)
+        origin, inv = self._origin, self._inv
+        s1, s2, s3, s4, a0, a1, a2, b0, b1, b2 = self._sums
+        for k in range(self.hi, hi):  # entering ahead
+            x, p, q = (us[k] - origin) * inv, a[k], b[k]
+            x2 = x * x
+            s1, s2, s3, s4 = s1 + x, s2 + x2, s3 + x2 * x, s4 + x2 * x2
+            a0, a1, a2, b0, b1, b2 = a0 + p, a1 + p * x, a2 + p * x2, b0 + q, b1 + q * x, b2 + q * x2
+        for k in range(self.hi - 1, hi - 1, -1):  # leaving ahead (the window went back)
+            x, p, q = (us[k] - origin) * inv, a[k], b[k]
+            x2 = x * x
+            s1, s2, s3, s4 = s1 - x, s2 - x2, s3 - x2 * x, s4 - x2 * x2
+            a0, a1, a2, b0, b1, b2 = a0 - p, a1 - p * x, a2 - p * x2, b0 - q, b1 - q * x, b2 - q * x2
+        for k in range(self.lo, lo):  # leaving behind
+            x, p, q = (us[k] - origin) * inv, a[k], b[k]
+            x2 = x * x
+            s1, s2, s3, s4 = s1 - x, s2 - x2, s3 - x2 * x, s4 - x2 * x2
+            a0, a1, a2, b0, b1, b2 = a0 - p, a1 - p * x, a2 - p * x2, b0 - q, b1 - q * x, b2 - q * x2
+        for k in range(self.lo - 1, lo - 1, -1):  # entering behind
+            x, p, q = (us[k] - origin) * inv, a[k], b[k]
+            x2 = x * x
+            s1, s2, s3, s4 = s1 + x, s2 + x2, s3 + x2 * x, s4 + x2 * x2
+            a0, a1, a2, b0, b1, b2 = a0 + p, a1 + p * x, a2 + p * x2, b0 + q, b1 + q * x, b2 + q * x2
+        self._sums = [s1, s2, s3, s4, a0, a1, a2, b0, b1, b2]
+        self.lo, self.hi = lo, hi
         self._updates += 1
-
-
-def _add(sums: list[float], x: float, a: float, b: float, sign: float) -> None:
-    """Add (sign 1) or remove (sign -1) the point x with values a, b to the power sums."""
-    x2 = x * x
-    sx, sx2, sa, sb = sign * x, sign * x2, sign * a, sign * b
-    sums[0] += sx
-    sums[1] += sx2
-    sums[2] += sx2 * x
-    sums[3] += sx2 * x2
-    sums[4] += sa
-    sums[5] += sa * x
-    sums[6] += sa * x2
-    sums[7] += sb
-    sums[8] += sb * x
-    sums[9] += sb * x2

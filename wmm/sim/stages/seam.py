@@ -120,12 +120,16 @@ class SeamStage(Stage):
         torch = truth.state.torch_xyz()
         table = self._table
         if table is None or table.seam is not truth.seam or truth.time == 0.0:
-            table = self._table = SampledSeam(truth.seam)
+            table = self._table = self.foot_table(truth.seam)
             self._foot = table.crossing(torch, None, table.index_near(float(truth.reference.arc_length)))[1]
         u, self._foot = table.crossing(torch, None, self._foot)
         point, normal, up = table.interpolate(u, self._foot)
         d = (torch[0] - point[0], torch[1] - point[1], torch[2] - point[2])
         return dot(d, normal), dot(d, up)
+
+    def foot_table(self, seam: Seam) -> SampledSeam:
+        """A table of the true seam ``seam`` for the torch's foot, taken at a run's start: a new one."""
+        return SampledSeam(seam)
 
     def measure(self, truth: Truth, belief: Belief) -> None:
         """Read the sensor at a control instant (the ideal sensor: nothing to read)."""
@@ -350,6 +354,14 @@ class LaserStage(SeamStage):
         parts = rebase_parts(tracker.reference_parts(truth.time), believed, (x_c, y_c, phi))
         self._reference = reference_from_parts(parts)
         self.coasting = tracker.coasting
+
+    def foot_table(self, seam: Seam) -> SampledSeam:
+        """The scanner's table of the true seam (just scanned), or a new one if it has none of ``seam``.
+
+        One table of the true seam for both: sampling a deviated seam is a tenth of the stage's time.
+        """
+        table = self.scanner.table
+        return table if table is not None and table.seam is seam else SampledSeam(seam)
 
     def hold(self, belief: Belief) -> None:
         """Track the believed seam."""
