@@ -323,6 +323,14 @@ class ReferenceLaserScanner:
         self._guess = 0
         self._table: SampledSeam | None = None
 
+    @property
+    def table(self) -> None:
+        """No table to share with the live stage's torch foot (the live stage's interface: it makes its own).
+
+        Added when the live scanner began sharing its table; the old exposure untouched.
+        """
+        return None
+
     def scan(
         self,
         time: float,
