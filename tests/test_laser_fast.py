@@ -17,6 +17,7 @@ from wmm.paths.displaced_point import displaced_reference
 from wmm.paths.frames import arc_length_geometry
 from wmm.paths.sampled import SampledSeam
 from wmm.sensors.odometry import WheelOdometry
+from wmm.sensors.seam_tracker import _fit as tracker_fit
 from wmm.sensors.window_fit import WindowFit
 from wmm.sim import preset, simulate, with_seam_deviation
 from wmm.sim.stages.seam import LaserStage, SeamStage
@@ -95,6 +96,22 @@ def test_window_fit_slides_to_the_fit_from_scratch(rng: np.random.Generator) -> 
             assert a == pytest.approx(expected[column][0], abs=1e-15)
             assert da == pytest.approx(expected[column][1], abs=1e-12)
             assert dda == pytest.approx(expected[column][2], abs=1e-9)
+
+
+def test_window_fit_line_slides_to_the_gate_line_from_scratch(rng: np.random.Generator) -> None:
+    """The outlier gate's line from sliding sums against the line fitted afresh (the gate's definition)."""
+    us = np.cumsum(rng.uniform(0.5e-3, 1.5e-3, 400)).tolist()
+    a = rng.normal(0.0, 1e-3, 400).tolist()
+    b = (0.002 * np.sin(np.array(us) * 5.0) + rng.normal(0.0, 5e-5, 400)).tolist()
+    window = WindowFit(0.02)
+    for hi in [*range(2, 400), *range(399, 300, -1), 50, 390]:  # a reading at a time, backwards, jumps
+        lo = max(hi - 16, 0)
+        u = us[hi - 1] + 1e-3
+        line = window.line(us, a, b, lo, hi, u)
+        fresh = tracker_fit(us, a, b, lo, hi, u, 1)[1][0]
+        assert line is not None
+        assert line == pytest.approx(fresh, abs=1e-15)
+    assert WindowFit(0.02).line([0.0, 1e-12], [0.0, 0.0], [0.0, 1.0], 0, 2, 0.5) is None  # two points as one
 
 
 @pytest.mark.parametrize("straight", [False, True])

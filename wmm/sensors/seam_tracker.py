@@ -66,6 +66,9 @@ DEFAULT_GATE = 0.2e-3
 #: Longest run of rejected readings the gate keeps rejecting [m of drawing]: beyond a tack's 30 mm.
 DEFAULT_GATE_SPAN = 0.04
 _GATE_POINTS = 16  # accepted points the gate's line goes through
+#: Residuals nearer the gate than this [m] are taken again from the line fitted afresh:
+#: far above the round-off of the sliding sums' line (1e-10 m at worst), far below the noise.
+_GATE_MARGIN = 1e-8
 #: A believed deviation at a point: its value [m], first [-] and second [1/m] derivatives by u.
 Deviation = tuple[float, float, float]
 
@@ -119,6 +122,7 @@ class SeamTracker:
         self._b: list[float] = []  # and along U, b_i [m]
         self._n = 0
         self._window = WindowFit(self.window)
+        self._gate_window = WindowFit(2.0 * self.window)  # the gate's line (its points span 2 windows)
         self._guess = 0
         self._time: float | None = None
         self._at = 0.0  # the believed reference's drawing arc length [m]
@@ -187,7 +191,13 @@ class SeamTracker:
         if n - lo < 2:
             self._run = None
             return False
-        if abs(vertical - _line_value(us, self._b, lo, n, u)) <= self.gate:
+        # the line from the gate's sliding sums decides unless the residual is within round-off
+        # of the gate; then the line fitted afresh (the gate's definition) does
+        line = self._gate_window.line(us, self._a, self._b, lo, n, u)
+        residual = math.inf if line is None else abs(vertical - line)
+        if not abs(residual - self.gate) > _GATE_MARGIN:
+            residual = abs(vertical - _fit(us, self._a, self._b, lo, n, u, 1)[1][0])
+        if residual <= self.gate:
             self._run = None
             return False
         self._run = start
@@ -317,21 +327,3 @@ def _fit(
     (a0, a1, a2), (b0, b1, b2) = coefficients
     scale2 = scale * scale
     return (a0, a1 / scale, 2.0 * a2 / scale2), (b0, b1 / scale, 2.0 * b2 / scale2)
-
-
-def _line_value(us: list[float], values: list[float], lo: int, hi: int, u: float) -> float:
-    """The value at u of the least-squares line through the points [lo, hi) (hi - lo >= 2) of one column.
-
-    :func:`_fit` of degree 1 for one column at d = 0, with the same operations (the
-    gate's line, every reading: a fifth of the fit's work).
-    """
-    scale = max(abs(us[lo] - u), abs(us[hi - 1] - u), 1e-12)
-    s1 = s2 = t0 = t1 = 0.0
-    for i in range(lo, hi):
-        x, q = (us[i] - u) / scale, values[i]
-        s1, s2, t0, t1 = s1 + x, s2 + x * x, t0 + q, t1 + q * x
-    s0 = float(hi - lo)
-    det = s0 * s2 - s1 * s1
-    if det <= 1e-12 * s0 * s2:
-        return t0 / s0
-    return (s2 * t0 - s1 * t1) / det

@@ -13,6 +13,8 @@ u (and the sums are taken afresh) whenever u is more than ``scale`` from it, and
 every :data:`REFRESH` updates, which bounds the round-off that adding and removing
 accumulates. The fit is the same least-squares problem as one made from scratch
 (solved by cofactors of the normal matrix), so it agrees with it to round-off.
+:meth:`WindowFit.line` is the straight line of the second column from the same sums
+(the tracker's outlier gate, every reading).
 """
 
 from __future__ import annotations
@@ -76,6 +78,32 @@ class WindowFit:
             (c02 * tb0 + c12 * tb1 + c22 * tb2) / det,
         )
         return across, (k0 + (k1 + k2 * x) * x, (k1 + 2.0 * k2 * x) * inv, 2.0 * k2 * inv2)
+
+    def line(
+        self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float
+    ) -> float | None:
+        """The value at u of the least-squares line through the points [lo, hi) of the second column.
+
+        None when the points are too close together for the sums' line to be trusted to
+        round-off (the normal matrix's determinant below 1e-6 of its diagonal's product).
+
+        Args:
+            us: the buffer's abscissae [m], sorted.
+            a: its first column [m] (its sums are kept, not used).
+            b: its second column [m].
+            lo: first point of the window.
+            hi: one past its last point (hi - lo >= 2).
+            u: where the line is evaluated [m].
+        """
+        self._move(us, a, b, lo, hi, u)
+        sums = self._sums
+        s1, s2, t0, t1 = sums[0], sums[1], sums[7], sums[8]
+        s0 = float(hi - lo)
+        det = s0 * s2 - s1 * s1
+        if det <= 1e-6 * s0 * s2:
+            return None
+        x = (u - self._origin) * self._inv
+        return ((s2 * t0 - s1 * t1) + (s0 * t1 - s1 * t0) * x) / det
 
     def _move(self, us: list[float], a: list[float], b: list[float], lo: int, hi: int, u: float) -> None:
         """Bring the sums to the points [lo, hi): slide them, or take them afresh about u.
