@@ -270,8 +270,9 @@ class SeamTracker:
         a, b, self.coasting = self.estimate(u)
         self.deviation = (a[0], b[0])
         frame, drawn = table.flat_frame_at(u, table.index_near(u))
-        timing = {"speed": speed, "time": time, "arc_length": speed * time}
-        parts, self._ratio = displaced_parts(frame, drawn, a, b, straight=table.straight, **timing)
+        parts, self._ratio = displaced_parts(
+            frame, drawn, a, b, speed=speed, time=time, arc_length=speed * time, straight=table.straight
+        )
         return parts
 
     @property

@@ -41,7 +41,6 @@ from wmm.exceptions import ParameterError
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import parse_seam_deviation
 from wmm.paths.displaced_point import ReferenceParts, reference_from_parts
-from wmm.paths.frames import dot
 from wmm.paths.reference import SeamReference
 from wmm.paths.sampled import SampledSeam
 from wmm.paths.seam import Seam
@@ -124,8 +123,8 @@ class SeamStage(Stage):
             self._foot = table.crossing(torch, None, table.index_near(float(truth.reference.arc_length)))[1]
         u, self._foot = table.crossing(torch, None, self._foot)
         point, normal, up = table.interpolate(u, self._foot)
-        d = (torch[0] - point[0], torch[1] - point[1], torch[2] - point[2])
-        return dot(d, normal), dot(d, up)
+        dx, dy, dz = torch[0] - point[0], torch[1] - point[1], torch[2] - point[2]
+        return dx * normal[0] + dy * normal[1] + dz * normal[2], dx * up[0] + dy * up[1] + dz * up[2]
 
     def foot_table(self, seam: Seam) -> SampledSeam:
         """A table of the true seam ``seam`` for the torch's foot, taken at a run's start: a new one."""
