@@ -52,6 +52,7 @@ class SampledSeam:
         self.visible = np.empty(0, dtype=bool)
         self.tack: FloatArray = np.empty(0)
         self.frames: FloatArray = np.empty((0, 12, 3))  # a drawing's Frame (deviation.drawing_frame)
+        self._frame_buffer: FloatArray = self.frames  # frames is its first rows
         self.headings: FloatArray = np.empty(0)
         # the samples again for the per-period look-ups: flat lists of floats (3 a sample for vectors)
         self._points: list[float] = []
@@ -103,12 +104,18 @@ class SampledSeam:
             drawing = (components(g.position), components(g.tangent), components(g.tangent_rate),
                        components(g.tangent_rate2), components(tangent_rate3(seam, parameters)))  # fmt: skip
             frames = np.stack([stacked(v) for v in drawing_frame(drawing, np)], axis=1)  # (n, 12, 3)
-            self.frames = np.concatenate([self.frames, frames])
+            size, count = self.frames.shape[0], frames.shape[0]
+            if size + count > self._frame_buffer.shape[0]:  # room for twice as many: no copy a chunk
+                buffer = np.empty((2 * (size + count), 12, 3))
+                buffer[:size] = self.frames
+                self._frame_buffer = buffer
+            self._frame_buffer[size : size + count] = frames
+            self.frames = self._frame_buffer[: size + count]
             self.headings = np.concatenate([self.headings, g.heading])
             self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
             first = self._flat_frames[0, 3:]
             self.straight = self.straight and not np.any(frames[:, _DERIVATIVES])
-            self.straight = self.straight and bool(np.all(self._flat_frames[:, 3:] == first))
+            self.straight = self.straight and bool(np.all(frames.reshape(-1, FRAME_SIZE)[:, 3:] == first))
             self._constant = first.tolist()  # the frame but for the position, when straight
             self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
