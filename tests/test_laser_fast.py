@@ -114,6 +114,19 @@ def test_window_fit_line_slides_to_the_gate_line_from_scratch(rng: np.random.Gen
     assert WindowFit(0.02).line([0.0, 1e-12], [0.0, 0.0], [0.0, 1.0], 0, 2, 0.5) is None  # two points as one
 
 
+def test_the_gate_decides_as_its_line_fitted_afresh(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run over a tack with the gate's sliding line and one with every reading's line fitted afresh."""
+    spec = "tack:at=0.2,length=0.02,height=0.002+sine:amplitude=0.002,period=0.3"
+    scenario = with_seam_deviation(preset("straight", duration=3.0), spec).with_changes(seam_sensor="laser")
+    sliding = simulate(scenario, make_controller("lever", scenario))
+    with monkeypatch.context() as patch:  # the sums "cannot say": the tracker fits every line afresh
+        patch.setattr(WindowFit, "line", lambda *_: None)
+        fresh = simulate(scenario, make_controller("lever", scenario))
+    assert sliding.summary["seam_rejected_readings"] >= 15  # the bead was gated
+    for column in (*SEAM_COLUMNS, "seam_rejected", "e1", "e2"):
+        np.testing.assert_array_equal(sliding.columns[column], fresh.columns[column], err_msg=column)
+
+
 @pytest.mark.parametrize("straight", [False, True])
 def test_displaced_reference_is_the_generic_chain_rules(straight: bool, rng: np.random.Generator) -> None:
     timing = {"speed": 0.1, "time": 2.0, "arc_length": 0.2}

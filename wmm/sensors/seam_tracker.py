@@ -192,12 +192,11 @@ class SeamTracker:
             self._run = None
             return False
         # the line from the gate's sliding sums decides unless the residual is within round-off
-        # of the gate; then the line fitted afresh (the gate's definition) does
+        # of the gate (or the sums cannot say); then the line fitted afresh (the gate's definition)
         line = self._gate_window.line(us, self._a, self._b, lo, n, u)
-        residual = math.inf if line is None else abs(vertical - line)
-        if not abs(residual - self.gate) > _GATE_MARGIN:
-            residual = abs(vertical - _fit(us, self._a, self._b, lo, n, u, 1)[1][0])
-        if residual <= self.gate:
+        if line is None or abs(abs(vertical - line) - self.gate) <= _GATE_MARGIN:
+            line = _fit(us, self._a, self._b, lo, n, u, 1)[1][0]
+        if abs(vertical - line) <= self.gate:
             self._run = None
             return False
         self._run = start
