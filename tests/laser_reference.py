@@ -323,6 +323,14 @@ class ReferenceLaserScanner:
         self._guess = 0
         self._table: SampledSeam | None = None
 
+    @property
+    def table(self) -> None:
+        """No table to share with the live stage's torch foot (the live stage's interface: it makes its own).
+
+        Added when the live scanner began sharing its table; the old exposure untouched.
+        """
+        return None
+
     def scan(
         self,
         time: float,
@@ -557,6 +565,17 @@ class ReferenceSeamTracker:
         heading = drawn + (step + math.pi) % (2.0 * math.pi) - math.pi
         return reference_at(tangent, rate, rate2, position=p, heading=heading, speed=speed,
                             time=time, arc_length=speed * time)  # fmt: skip
+
+    def reference_parts(self, time: float) -> tuple:
+        """The reference's fields, its vectors as triples: the live stage's interface to a tracker.
+
+        Added when the live stage took to placing the believed reference in floats; an
+        adapter around :meth:`reference`, the old algorithm untouched.
+        """
+        r = self.reference(time)
+        return (r.time, r.arc_length, tuple(r.position.tolist()), tuple(r.velocity.tolist()),
+                tuple(r.acceleration.tolist()), r.heading, r.speed, r.turn_rate, r.turn_acceleration,
+                r.vertical_rate)  # fmt: skip
 
     @property
     def arc_length(self) -> float:

@@ -52,6 +52,7 @@ class SampledSeam:
         self.visible = np.empty(0, dtype=bool)
         self.tack: FloatArray = np.empty(0)
         self.frames: FloatArray = np.empty((0, 12, 3))  # a drawing's Frame (deviation.drawing_frame)
+        self._frame_buffer: FloatArray = self.frames  # frames is its first rows
         self.headings: FloatArray = np.empty(0)
         # the samples again for the per-period look-ups: flat lists of floats (3 a sample for vectors)
         self._points: list[float] = []
@@ -103,12 +104,18 @@ class SampledSeam:
             drawing = (components(g.position), components(g.tangent), components(g.tangent_rate),
                        components(g.tangent_rate2), components(tangent_rate3(seam, parameters)))  # fmt: skip
             frames = np.stack([stacked(v) for v in drawing_frame(drawing, np)], axis=1)  # (n, 12, 3)
-            self.frames = np.concatenate([self.frames, frames])
+            size, count = self.frames.shape[0], frames.shape[0]
+            if size + count > self._frame_buffer.shape[0]:  # room for twice as many: no copy a chunk
+                buffer = np.empty((2 * (size + count), 12, 3))
+                buffer[:size] = self.frames
+                self._frame_buffer = buffer
+            self._frame_buffer[size : size + count] = frames
+            self.frames = self._frame_buffer[: size + count]
             self.headings = np.concatenate([self.headings, g.heading])
             self._flat_frames = self.frames.reshape(-1, FRAME_SIZE)
             first = self._flat_frames[0, 3:]
             self.straight = self.straight and not np.any(frames[:, _DERIVATIVES])
-            self.straight = self.straight and bool(np.all(self._flat_frames[:, 3:] == first))
+            self.straight = self.straight and bool(np.all(frames.reshape(-1, FRAME_SIZE)[:, 3:] == first))
             self._constant = first.tolist()  # the frame but for the position, when straight
             self._headings += g.heading.tolist()
         normals, ups = seam_frame(g)
@@ -150,32 +157,52 @@ class SampledSeam:
         """
         xs, values = self._points, self._values  # extended in place by _extend
         cx, cy, cz = centre
-        # sample k is xs[3 k : 3 k + 3] and the plane's normal there ns[stride k : stride k + 3]
-        ns, stride = (self._tangents, 3) if direction is None else (list(direction), 0)
         j = min(max(int(guess), 0), len(values) - 2)
-        i, a = 3 * j, stride * j
-        f0 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
-        i, a = i + 3, a + stride
-        f1 = (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2]
-        for _ in range(100000):
-            if f0 > 0.0 and j > 0:  # the crossing is behind sample j
-                j -= 1
-                i, a = 3 * j, stride * j
-                f0, f1 = (
-                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
-                    f0,
-                )
-            elif f1 < 0.0:  # beyond sample j + 1
-                if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
-                    return float(values[-1]), len(values) - 2
-                j += 1
-                i, a = 3 * j + 3, stride * (j + 1)
-                f0, f1 = (
-                    f1,
-                    (xs[i] - cx) * ns[a] + (xs[i + 1] - cy) * ns[a + 1] + (xs[i + 2] - cz) * ns[a + 2],
-                )
-            else:
-                break
+        i = 3 * j  # sample k is xs[3 k : 3 k + 3]
+        # f(k), the signed distance of sample k from the plane, as (x_k - centre) . n_k with
+        # n_k the sample's tangent (a projection) or the plane's normal: the two loops alike
+        if direction is None:
+            ns = self._tangents
+            f0 = (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2]
+            i += 3
+            f1 = (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2]
+            for _ in range(100000):
+                if f0 > 0.0 and j > 0:  # the crossing is behind sample j
+                    j -= 1
+                    i = 3 * j
+                    f0, f1 = (
+                        (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2],
+                        f0,
+                    )
+                elif f1 < 0.0:  # beyond sample j + 1
+                    if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                        return float(values[-1]), len(values) - 2
+                    j += 1
+                    i = 3 * j + 3
+                    f0, f1 = (
+                        f1,
+                        (xs[i] - cx) * ns[i] + (xs[i + 1] - cy) * ns[i + 1] + (xs[i + 2] - cz) * ns[i + 2],
+                    )
+                else:
+                    break
+        else:
+            nx, ny, nz = direction
+            f0 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+            i += 3
+            f1 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+            for _ in range(100000):
+                if f0 > 0.0 and j > 0:
+                    j -= 1
+                    i = 3 * j
+                    f0, f1 = (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz, f0
+                elif f1 < 0.0:
+                    if j + 2 >= len(values) and not self._extend(values[-1] + self._chunk):
+                        return float(values[-1]), len(values) - 2
+                    j += 1
+                    i = 3 * j + 3
+                    f0, f1 = f1, (xs[i] - cx) * nx + (xs[i + 1] - cy) * ny + (xs[i + 2] - cz) * nz
+                else:
+                    break
         if f0 > 0.0:  # before the start
             return float(values[0]), 0
         fraction = f0 / (f0 - f1) if f0 != f1 else 0.0

@@ -33,7 +33,6 @@ from __future__ import annotations
 import copy
 import math
 from collections.abc import Mapping
-from dataclasses import replace
 
 import numpy as np
 
@@ -41,7 +40,7 @@ from wmm import law
 from wmm.exceptions import ParameterError
 from wmm.paths.deviation import DeviatedSeam
 from wmm.paths.deviation_spec import parse_seam_deviation
-from wmm.paths.frames import dot
+from wmm.paths.displaced_point import ReferenceParts, reference_from_parts
 from wmm.paths.reference import SeamReference
 from wmm.paths.sampled import SampledSeam
 from wmm.paths.seam import Seam
@@ -120,12 +119,16 @@ class SeamStage(Stage):
         torch = truth.state.torch_xyz()
         table = self._table
         if table is None or table.seam is not truth.seam or truth.time == 0.0:
-            table = self._table = SampledSeam(truth.seam)
+            table = self._table = self.foot_table(truth.seam)
             self._foot = table.crossing(torch, None, table.index_near(float(truth.reference.arc_length)))[1]
         u, self._foot = table.crossing(torch, None, self._foot)
         point, normal, up = table.interpolate(u, self._foot)
-        d = (torch[0] - point[0], torch[1] - point[1], torch[2] - point[2])
-        return dot(d, normal), dot(d, up)
+        dx, dy, dz = torch[0] - point[0], torch[1] - point[1], torch[2] - point[2]
+        return dx * normal[0] + dy * normal[1] + dz * normal[2], dx * up[0] + dy * up[1] + dz * up[2]
+
+    def foot_table(self, seam: Seam) -> SampledSeam:
+        """A table of the true seam ``seam`` for the torch's foot, taken at a run's start: a new one."""
+        return SampledSeam(seam)
 
     def measure(self, truth: Truth, belief: Belief) -> None:
         """Read the sensor at a control instant (the ideal sensor: nothing to read)."""
@@ -347,8 +350,17 @@ class LaserStage(SeamStage):
         if tracker.lost:
             self.lost_at = tracker.last_seen
             tracker.check()
-        self._reference = rebase(tracker.reference(truth.time), believed, (x_c, y_c, phi))
+        parts = rebase_parts(tracker.reference_parts(truth.time), believed, (x_c, y_c, phi))
+        self._reference = reference_from_parts(parts)
         self.coasting = tracker.coasting
+
+    def foot_table(self, seam: Seam) -> SampledSeam:
+        """The scanner's table of the true seam (just scanned), or a new one if it has none of ``seam``.
+
+        One table of the true seam for both: sampling a deviated seam is a tenth of the stage's time.
+        """
+        table = self.scanner.table
+        return table if table is not None and table.seam is seam else SampledSeam(seam)
 
     def hold(self, belief: Belief) -> None:
         """Track the believed seam."""
@@ -384,25 +396,33 @@ def rebase(
 
     The planar motion taking the ``believed`` platform pose (x, y, phi) onto the ``true``
     one: the reference keeps its place relative to the platform. The same reference when
-    the two poses are equal.
+    the two poses are equal. :func:`rebase_parts` on its fields.
     """
     if believed == true:
         return reference
-    turn = true[2] - believed[2]
-    c, s = math.cos(turn), math.sin(turn)
-    px, py, pz = reference.position.tolist()
+    x, y, z = reference.position.tolist()
+    vx, vy, vz = reference.velocity.tolist()
+    ax, ay, az = reference.acceleration.tolist()
+    parts = (reference.time, reference.arc_length, (x, y, z), (vx, vy, vz), (ax, ay, az),
+             float(reference.heading), reference.speed, reference.turn_rate, reference.turn_acceleration,
+             reference.vertical_rate)  # fmt: skip
+    return reference_from_parts(rebase_parts(parts, believed, true))  # type: ignore[arg-type]
+
+
+def rebase_parts(
+    parts: ReferenceParts, believed: tuple[float, float, float], true: tuple[float, float, float]
+) -> ReferenceParts:
+    """:func:`rebase` of a reference's fields in plain floats (a ``ReferenceParts``)."""
+    if believed == true:
+        return parts
+    time, arc_length, (px, py, pz), (vx, vy, vz), (ax, ay, az), heading, speed, turn, turn_rate, rise = parts
+    turn_angle = true[2] - believed[2]
+    c, s = math.cos(turn_angle), math.sin(turn_angle)
     px, py = px - believed[0], py - believed[1]
-    position = np.array([true[0] + c * px - s * py, true[1] + s * px + c * py, pz])
-
-    def rotated(v: np.ndarray) -> np.ndarray:
-        x, y, z = v.tolist()
-        return np.array([c * x - s * y, s * x + c * y, z])
-
-    velocity, acceleration = rotated(reference.velocity), rotated(reference.acceleration)
-    heading = float(reference.heading) + turn
-    return replace(
-        reference, position=position, velocity=velocity, acceleration=acceleration, heading=heading
-    )
+    position = (true[0] + c * px - s * py, true[1] + s * px + c * py, pz)
+    velocity, acceleration = (c * vx - s * vy, s * vx + c * vy, vz), (c * ax - s * ay, s * ax + c * ay, az)
+    heading += turn_angle
+    return time, arc_length, position, velocity, acceleration, heading, speed, turn, turn_rate, rise
 
 
 def seam_stage(kind: str, drawing: Seam, *, scanner: LaserScanner | None = None,
