@@ -184,6 +184,36 @@ def test_bad_observer_scenarios_are_refused_by_name(robot):
     assert math.isfinite(preset("terrain", robot=robot).caster_offset)
 
 
+@pytest.mark.parametrize("value", [0.0, -0.1, math.nan, math.inf])
+def test_a_bad_slope_walk_is_refused_by_name(robot, value):
+    with pytest.raises(ParameterError, match="slope_walk"):
+        preset("terrain", robot=robot, slope_walk=value)
+
+
+def test_the_slope_walk_reaches_the_observer_and_its_record(robot):
+    scenario = preset("terrain", robot=robot, duration=1.0, compensation="estimated")
+    rough = scenario.with_changes(slope_walk=1.0)
+    default, loose = (simulate(s, robot=robot) for s in (scenario, rough))
+    assert default.metadata["observer"]["slope_walk"] == 0.1
+    assert loose.metadata["observer"]["slope_walk"] == 1.0
+    # a rougher prior: the floor ahead is less certain, so is the height under the axle as it moves on
+    # (by 9 % after 1 s; the same prior would give the same number to the last bit)
+    assert loose["d0_std"][-1] > 1.05 * default["d0_std"][-1]
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [(["--set", "slope_walk=0.3"], "--compensation estimated"),
+     (["--compensation", "estimated", "--set", "slope_walk=-1"], "slope_walk"),
+     (["--compensation", "estimated", "--estimator", "chord", "--set", "slope_walk=0.3"], "observer")],
+)  # fmt: skip
+def test_the_cli_refuses_a_slope_walk_it_would_not_use_in_one_line(tmp_path, capsys, options, message):
+    assert main(["simulate", "terrain", "--duration", "0.1", "--out", str(tmp_path / "x"), *options]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err and "slope_walk" in err
+    assert not (tmp_path / "x").exists()
+
+
 def test_a_saturated_accelerometer_is_refused_and_the_loop_goes_on(robot):
     from wmm.sensors import Imu
 

@@ -123,7 +123,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     parser.epilog = (
         "--set also takes the gains k1..k5, saturate=true|false, integration_step [s], "
         "pitch_model, compensation, estimator (observer|chord|integrating), floor_behind (flat|known), "
-        "height_sensor (none|through-arc|laser) "
+        "height_sensor (none|through-arc|laser), slope_walk (the observer's prior of the floor's "
+        "roughness [rad/sqrt(m)], default 0.1) "
         "and max_joint_excursion [rad or deg]. A setting the run would not use (k1 with --controller qp, "
         "estimator without --compensation estimated) is refused, and so is a name given twice. "
         "The folder is replaced only when everything is written; an interrupted run leaves it as it was."
@@ -184,7 +185,7 @@ def scenario_changes(args: argparse.Namespace) -> dict[str, object]:
             if value not in _WORDS[name]:
                 raise ParameterError(name, value, "one of " + ", ".join(_WORDS[name]))
             changes[name] = value
-        elif name == "integration_step":
+        elif name in ("integration_step", "slope_walk"):
             changes[name] = _positive(name, value)
         elif name == "max_joint_excursion":
             changes[name] = _angle(name, value)
@@ -196,6 +197,7 @@ def scenario_changes(args: argparse.Namespace) -> dict[str, object]:
                 "saturate",
                 *_WORDS,
                 "integration_step",
+                "slope_walk",
                 "max_joint_excursion",
                 *parameter_specs(),
             )
@@ -241,9 +243,12 @@ def _check_used(args: argparse.Namespace, assignments: list[tuple[str, str]]) ->
     used = CONTROLLER_SETTINGS[args.controller]
     experiment = bool(getattr(args, "experiment", False))
     compensation = getattr(args, "compensation", None)
+    estimator = getattr(args, "estimator", None) or "observer"
     for name, value in assignments:
         if name == "compensation":
             compensation = value
+        if name == "estimator":
+            estimator = value
     for name, _value in assignments:
         if name in _CONTROLLER_ONLY and name not in used and not (name == "saturate" and experiment):
             readers = [key for key, names in CONTROLLER_SETTINGS.items() if name in names]
@@ -254,8 +259,10 @@ def _check_used(args: argparse.Namespace, assignments: list[tuple[str, str]]) ->
                 f"{', '.join(readers)}; {args.controller} reads "
                 f"{', '.join(sorted(used)) or 'none of the controller settings'})",
             )
-        if name in ("estimator", "floor_behind") and compensation != "estimated":
+        if name in ("estimator", "floor_behind", "slope_walk") and compensation != "estimated":
             raise ParameterError("--set", name, "no estimator setting unless --compensation estimated")
+        if name == "slope_walk" and estimator != "observer":
+            raise ParameterError("--set", name, "the observer's setting: not with --estimator " + estimator)
     if getattr(args, "dsp_period", None) is not None and not experiment:
         raise ParameterError("--dsp-period", args.dsp_period, "--experiment as well (it sets its period)")
 

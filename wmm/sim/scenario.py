@@ -96,6 +96,10 @@ class Scenario:
             every compensation mode, used by the observer.
         imu: the observer's :class:`~wmm.sensors.imu.Imu` (copied and reset for
             each run); None for the default ADIS16470-class unit at the control period.
+        slope_walk: the observer's prior of the floor's roughness, the intensity of its
+            slope's random walk [rad/sqrt(m)], > 0; None for the observer's default
+            (:class:`~wmm.estimation.ObserverSettings`, 0.1). A floor known to be rough
+            (waves of a few mm over 0.1 m) wants more (0.3 to 1), a smooth one less.
         tracking_wavenumber: double pole of the trackers that turn the estimated
             d0 and theta1 into their gradient over s [rad/m] (:mod:`wmm.terrain.tracker`).
         chord_window: width of the centred mean through which the chord estimator
@@ -136,6 +140,7 @@ class Scenario:
     tilt_sensor: TiltSensor | None = None
     height_sensor: HeightSensor = "none"
     imu: Any = None
+    slope_walk: float | None = None
     tracking_wavenumber: float = DEFAULT_TRACKING_WAVENUMBER
     chord_window: float | None = DEFAULT_CHORD_WINDOW
     saturate: bool = False
@@ -194,6 +199,8 @@ class Scenario:
             raise ParameterError("estimator", self.estimator, "'observer', 'chord' or 'integrating'")
         if self.height_sensor not in ("none", "through-arc", "laser"):
             raise ParameterError("height_sensor", self.height_sensor, "'none', 'through-arc' or 'laser'")
+        if self.slope_walk is not None:
+            object.__setattr__(self, "slope_walk", check_positive("slope_walk", self.slope_walk))
         from wmm.sensors.imu import Imu
 
         if self.imu is not None and not isinstance(self.imu, Imu):

@@ -110,8 +110,9 @@ class ObserverStage(Stage):
         imu = getattr(scenario, "imu", None)
         self.imu = Imu(sample_period=period, seed=1) if imu is None else copy.deepcopy(imu)
         self.height = make_height_sensor(getattr(scenario, "height_sensor", "none"), period, seed=2)
+        prior = {} if scenario.slope_walk is None else {"slope_walk": scenario.slope_walk}
         self.settings = ObserverSettings.for_sensors(
-            self.tilt, self.imu, self.height, caster_offset=scenario.caster_offset
+            self.tilt, self.imu, self.height, caster_offset=scenario.caster_offset, **prior
         )
         self.observer = TerrainObserver(self.settings)
         self._belief: Belief | None = None
