@@ -125,6 +125,7 @@ class ReferenceObserver:
         self.speed = 0.0  # [m/s], the mean over the last step (the platform starts at rest)
         self._past: deque[tuple[float, float]] = deque([(0.0, 0.0)])  # (time [s], travel [m])
         self._last_height = 0.0  # time of the last torch height reading [s]
+        self._fact: tuple[float, tuple[float, float], float, float] | None = None  # the start's, until fused
         self.rejections = dict.fromkeys(SENSORS, 0)
         self.dropouts = dict.fromkeys(SENSORS, 0)
 
@@ -137,8 +138,15 @@ class ReferenceObserver:
             torch_height: the tip's height (the seam's height minus the initial e3) [m].
             torch_in_platform: (p_x, p_z), the tip in the platform frame at C [m].
             std: how well the welder set the torch [m], > 0.
+
+        The fact is fused at the first :meth:`step`, after that step's tilt reading:
+        the torch's height is nonlinear in the pitch (``p_z cos theta1``), and
+        linearised at the prior's level pitch its curvature term ``p_z theta1^2 / 2``
+        (0.17 mm for p_z = 0.59 m on a 1.4 deg start) would stay in the floor's
+        level for the whole run, the level being seen by nothing else; at the
+        measured pitch it is below a micrometre.
         """
-        self._update_height(torch_height, torch_in_platform, self.s, check_positive("std", std) ** 2)
+        self._fact = (float(torch_height), torch_in_platform, self.s, check_positive("std", std) ** 2)
 
     def travel_at(self, time: float) -> float:
         """The travel [m] at a past ``time`` [s], interpolated in the kept odometry."""
@@ -194,6 +202,10 @@ class ReferenceObserver:
         missing: list[str] = []
         rejected: list[str] = []
         self._update_platform(tilt, imu, acceleration, missing, rejected)
+        if self._fact is not None:  # the start's fact, at the pitch just read
+            height, tip, s_at, variance = self._fact
+            self._fact = None
+            self._update_height(height, tip, s_at, variance)
         if _usable(torch_height):
             s_height = self.travel_at(self.time - self.settings.height_latency)
             variance = self.settings.height_variance
