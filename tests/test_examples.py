@@ -24,7 +24,10 @@ OTHERS = {
     "straight_weld_weave": ["weld.png", "summary.json"],
     "terrain_observer_floors": ["floors.csv"],
     "terrain_observer_consistency": ["consistency.csv"],
+    "terrain_observer_seeds": ["seeds.csv"],
 }
+# Options that keep an example short in the suite.
+OPTIONS = {"terrain_observer_seeds": {"seeds": 2, "controllers": ("lever",), "workers": 1}}
 
 
 def load_example(name: str):
@@ -59,7 +62,7 @@ def test_other_examples_run_headless(name, tmp_path, capsys, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")
     module = load_example(name)
     assert module.__doc__ and len(module.__doc__.strip().splitlines()) == 1
-    folder = module.main(out_dir=tmp_path / "out", duration=2.0)
+    folder = module.main(out_dir=tmp_path / "out", duration=2.0, **OPTIONS.get(name, {}))
     for relative in OTHERS[name]:
         assert (folder / relative).stat().st_size > 0, relative
     assert str(folder) in capsys.readouterr().out
