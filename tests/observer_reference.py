@@ -139,12 +139,7 @@ class ReferenceObserver:
             torch_in_platform: (p_x, p_z), the tip in the platform frame at C [m].
             std: how well the welder set the torch [m], > 0.
 
-        The fact is fused at the first :meth:`step`, after that step's tilt reading:
-        the torch's height is nonlinear in the pitch (``p_z cos theta1``), and
-        linearised at the prior's level pitch its curvature term ``p_z theta1^2 / 2``
-        (0.17 mm for p_z = 0.59 m on a 1.4 deg start) would stay in the floor's
-        level for the whole run, the level being seen by nothing else; at the
-        measured pitch it is below a micrometre.
+        Kept and fused at the first :meth:`step`, after its tilt reading, as the fast form does.
         """
         self._fact = (float(torch_height), torch_in_platform, self.s, check_positive("std", std) ** 2)
 
