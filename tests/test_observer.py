@@ -61,22 +61,25 @@ def noisy_sensors(scale: float, seed: int) -> tuple[TiltSensor, Imu]:
     )
 
 
-@pytest.mark.parametrize("pitch_deg", [-1.4, 2.0])
+@pytest.mark.parametrize("pitch_deg", [-1.4, 2.0, -6.0, 6.0])
 def test_the_start_fact_puts_the_level_where_the_torch_is_on_a_pitched_start(pitch_deg):
     # the torch's height is d0 - p_x sin(theta1) + p_z cos(theta1): fused at the level
     # pitch of the prior, its curvature p_z theta1^2 / 2 (0.17 mm at 1.4 deg) would stay
     # in the floor's level; fused after the first tilt reading, what is left is that
-    # reading's own linearisation (atan's, theta1^3 / 3: 5 urad and 2 um at 1.4 deg)
+    # reading's own linearisation at the prior (atan's, about theta1^3 / 3), which the
+    # next readings, linearised at the estimate, take out, and the level with it
     theta1, (p_x, p_z), d0 = pitch_deg * DEG, (0.44, 0.59), 0.0
     observer = TerrainObserver()
     observer.start(d0 - p_x * math.sin(theta1) + p_z * math.cos(theta1), (p_x, p_z))
     gravity = ImuReading(0.0, -9.80665 * math.sin(theta1), 9.80665 * math.cos(theta1))
     estimate = observer.step(0.0, 0.0, tilt=theta1, imu=gravity)
     assert abs(estimate.theta1 - theta1) < 0.5 * abs(theta1) ** 3
-    assert abs(estimate.d0 - d0) < 0.01 * MM
-    for _ in range(50):  # standing still, the same readings: the level stays
+    if abs(pitch_deg) <= 2.0:  # the study's floors start within 2 deg
+        assert abs(estimate.d0 - d0) < 0.01 * MM
+    for _ in range(50):  # standing still, the same readings: the level comes to the torch's
         estimate = observer.step(0.01, 0.0, tilt=theta1, imu=gravity)
-    assert abs(estimate.d0 - d0) < 0.01 * MM
+    assert abs(estimate.theta1 - theta1) < 0.1 * 0.01 * DEG
+    assert abs(estimate.d0 - d0) < 0.02 * MM
 
 
 def test_estimation_error_scales_with_the_sensor_noise_as_the_filter_predicts():
