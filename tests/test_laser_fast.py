@@ -13,7 +13,7 @@ from laser_reference import displace as reference_displace
 import wmm.sim.simulator as simulator
 from wmm.control.factory import make_controller
 from wmm.paths import ArcSeam, StraightSeam
-from wmm.paths.displaced_point import displaced_reference
+from wmm.paths.displaced_point import displaced_parts, reference_from_parts
 from wmm.paths.frames import arc_length_geometry
 from wmm.paths.sampled import SampledSeam
 from wmm.sensors.odometry import WheelOdometry
@@ -137,7 +137,8 @@ def test_displaced_reference_is_the_generic_chain_rules(straight: bool, rng: np.
             frame[[2, 3, 5, 6, 7, 9, 10, 11]] = 0.0
         a, b = tuple(rng.normal(0.0, 0.005, 3).tolist()), tuple(rng.normal(0.0, 0.005, 3).tolist())
         flat = frame.reshape(-1).tolist()
-        fast, q = displaced_reference(flat, 0.3, a, b, straight=straight, **timing)  # type: ignore[arg-type]
+        parts, q = displaced_parts(flat, 0.3, a, b, straight=straight, **timing)  # type: ignore[arg-type]
+        fast = reference_from_parts(parts)
         vectors = [tuple(row) for row in frame.tolist()]
         p, p1, p2, p3 = reference_displace(vectors, (*a, 0.0), (*b, 0.0))
         tangent, rate, rate2, ratio = arc_length_geometry(p1, p2, p3, xp=math)

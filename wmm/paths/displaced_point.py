@@ -1,4 +1,4 @@
-"""A drawing displaced by a deviation at one point, in plain floats: :func:`displaced_reference`.
+"""A drawing displaced by a deviation at one point, in plain floats: :func:`displaced_parts`.
 
 A believed seam (:class:`~wmm.sensors.SeamTracker`) is its drawing displaced by a local
 fit of the measured deviations, p(u) = P(u) + a(u) N(u) + b(u) U(u), and the controller
@@ -12,7 +12,7 @@ square root's and atan2's.
 The deviations are a quadratic in u (the tracker's fit), so a''' = b''' = 0.
 
 :func:`displaced_parts` gives the reference's fields as plain floats
-(:data:`ReferenceParts`), for a caller that moves the reference before the controller
+(:data:`ReferenceParts`), so that a caller can move the reference before the controller
 sees it (the laser's believed seam, placed by the odometry's offset) without making
 arrays twice; :func:`reference_from_parts` makes the :class:`~wmm.paths.SeamReference`.
 """
@@ -50,7 +50,7 @@ def reference_from_parts(parts: ReferenceParts) -> SeamReference:
     )
 
 
-def displaced_reference(
+def displaced_parts(
     frame: Sequence[float],
     drawn_heading: float,
     horizontal: tuple[float, float, float],
@@ -60,8 +60,8 @@ def displaced_reference(
     time: float,
     arc_length: float,
     straight: bool = False,
-) -> tuple[SeamReference, float]:
-    """The reference at one point of the drawing displaced by a N + b U, and ds/du there.
+) -> tuple[ReferenceParts, float]:
+    """The reference at one point of the drawing displaced by a N + b U, in plain floats, and ds/du there.
 
     Args:
         frame: the drawing's moving frame at u, flat (:data:`FRAME_SIZE` floats; the
@@ -76,27 +76,8 @@ def displaced_reference(
             then their terms, zeros, are left out (the same result, faster).
 
     Returns:
-        The reference (float fields, (3,) vectors) and q = |dp/du| [-].
-    """
-    parts, q = displaced_parts(frame, drawn_heading, horizontal, vertical, speed=speed, time=time,
-                               arc_length=arc_length, straight=straight)  # fmt: skip
-    return reference_from_parts(parts), q
-
-
-def displaced_parts(
-    frame: Sequence[float],
-    drawn_heading: float,
-    horizontal: tuple[float, float, float],
-    vertical: tuple[float, float, float],
-    *,
-    speed: float,
-    time: float,
-    arc_length: float,
-    straight: bool = False,
-) -> tuple[ReferenceParts, float]:
-    """:func:`displaced_reference` as the reference's fields in plain floats (:data:`ReferenceParts`), and q.
-
-    The arguments are :func:`displaced_reference`'s.
+        The reference's fields (:data:`ReferenceParts`; :func:`reference_from_parts`
+        makes the :class:`~wmm.paths.SeamReference`) and q = |dp/du| [-].
     """
     (px, py, pz, tx, ty, tz, t1x, t1y, t1z, t2x, t2y, t2z,
      nx, ny, nz, n1x, n1y, n1z, n2x, n2y, n2z, n3x, n3y, n3z,
