@@ -36,10 +36,14 @@ CONTROLLERS = ("lyapunov", "qp", "lever")
 OUT_DIR = Path("wmm-results") / "terrain_observer_seeds"
 
 
+def tilt_bias_deg(seed: int) -> float:
+    """The tilt's residual bias of ``seed`` [deg]: + for even seeds, - for odd ones."""
+    return TILT_BIAS_DEG if seed % 2 == 0 else -TILT_BIAS_DEG
+
+
 def peak_after_start(controller: str, seed: int, duration: float = DURATION) -> float:
     """Peak true |e3| [m] after 2 s of the preset with the sensors of ``seed``."""
-    sign = 1.0 if seed % 2 == 0 else -1.0
-    tilt = TiltSensor(sample_period=0.01, bias=sign * math.radians(TILT_BIAS_DEG), seed=seed)
+    tilt = TiltSensor(sample_period=0.01, bias=math.radians(tilt_bias_deg(seed)), seed=seed)
     scenario = preset("terrain", duration=duration).with_changes(
         compensation="estimated", tilt_sensor=tilt, imu=Imu(sample_period=0.01, seed=seed)
     )
@@ -77,7 +81,7 @@ def main(
         writer = csv.writer(stream)
         writer.writerow(["controller", "seed", "tilt_bias_deg", "peak_e3_after_2s_m"])
         for (name, seed, _), peak in zip(jobs, peaks, strict=True):
-            writer.writerow([name, seed, TILT_BIAS_DEG if seed % 2 == 0 else -TILT_BIAS_DEG, f"{peak:.6e}"])
+            writer.writerow([name, seed, tilt_bias_deg(seed), f"{peak:.6e}"])
     print(f"wrote {path}")
     return folder
 
